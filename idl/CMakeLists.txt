@@ -7,12 +7,13 @@ set(CORCA_IDL ${CMAKE_CURRENT_SOURCE_DIR}/corca_messages.idl)
 set(CORCA_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated/idl)
 set(CORCA_IDL_SOURCES
     ${CORCA_IDL_OUT}/corca_messages.cxx
-    ${CORCA_IDL_OUT}/corca_messagesPubSubTypes.cxx
-    ${CORCA_IDL_OUT}/corca_messagesTypeObject.cxx)
+    ${CORCA_IDL_OUT}/corca_messagesPubSubTypes.cxx)
 add_custom_command(
   OUTPUT ${CORCA_IDL_SOURCES}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CORCA_IDL_OUT}
-  COMMAND ${FASTDDSGEN} -replace -typeobject -d ${CORCA_IDL_OUT} ${CORCA_IDL}
+  # No -typeobject: the addressing filter is ours (dds/audience_filter.h) and needs no type
+  # objects, and Fast DDS 2.9 can crash building remote type objects concurrently in discovery.
+  COMMAND ${FASTDDSGEN} -replace -d ${CORCA_IDL_OUT} ${CORCA_IDL}
   DEPENDS ${CORCA_IDL}
   COMMENT "fastddsgen corca_messages.idl"
   VERBATIM)

@@ -31,6 +31,8 @@ void LocalBus::advance() {
   });
   delivered_.swap(outbox_);
   outbox_.clear();
+  std::stable_sort(delivered_.begin(), delivered_.end(),
+                   [](const AgentState& a, const AgentState& b) { return a.id < b.id; });
   positions_.clear();
   for (const AgentState& s : delivered_) positions_.push_back(s.position);
   index_.rebuild(positions_);
@@ -44,6 +46,11 @@ void LocalBus::deliver(const Vec2& position, int self, std::vector<const AgentSt
     const AgentState& s = delivered_[static_cast<std::size_t>(slot)];
     if (s.id != self) out.push_back(&s);
   }
+}
+
+LocalBus busFor(const StaticWorld& world) {
+  return LocalBus(world.grid.width() * world.grid.cellSize(),
+                  world.grid.height() * world.grid.cellSize(), world.params.observationRange);
 }
 
 }  // namespace corca

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "common/engine/static_world.h"
 #include "common/orca/neighbour_grid.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/messages.h"
@@ -19,7 +20,8 @@ class LocalBus {
   void publish(const AgentState& state);
   void publish(const CorridorToken& token);
 
-  // States delivered to the agent at `position` with id `self`, in publication order of ids.
+  // States delivered to the agent at `position` with id `self`, in order of ids whatever the
+  // order of publication (a DDS process publishes what arrives, as it arrives).
   void deliver(const Vec2& position, int self, std::vector<const AgentState*>& out);
   // Tokens of one corridor, whoever sent them: corridor traffic is not limited by distance.
   void deliverTokens(int corridor, std::vector<CorridorToken>& out) const;
@@ -34,5 +36,8 @@ class LocalBus {
   NeighbourGrid index_;
   std::vector<int> near_;
 };
+
+// The bus of a run on `world`: states reach agents within the observation range.
+LocalBus busFor(const StaticWorld& world);
 
 }  // namespace corca

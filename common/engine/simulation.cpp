@@ -15,55 +15,19 @@ std::vector<Vec2> goalsOf(const std::vector<AgentTask>& tasks) {
 Simulation::Simulation(std::shared_ptr<const StaticWorld> world,
                        const std::vector<AgentTask>& tasks, const FleetPlan& plan)
     : world_(std::move(world)),
-      decisions_(tasks.size()),
-      bus_(world_->grid.width() * world_->grid.cellSize(),
-           world_->grid.height() * world_->grid.cellSize(), world_->params.observationRange),
+      fleet_(world_, tasks, plan, 0, static_cast<std::int32_t>(tasks.size())),
+      bus_(busFor(*world_)),
       monitor_(world_->grid, world_->params, goalsOf(tasks)) {
-  agents_.reserve(tasks.size());
-  const Behaviour behaviour = behaviourOf(world_->params.algorithm);
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    agents_.emplace_back(static_cast<std::int32_t>(i), tasks[i].goal, plan.agents[i], behaviour);
-    positions_.push_back(tasks[i].start);
-    velocities_.push_back(Vec2::Zero());
-    decisions_[i].waypoint = tasks[i].goal;
-  }
-  for (std::size_t i = 0; i < agents_.size(); ++i) bus_.publish(stateOf(i));
-}
-
-AgentState Simulation::stateOf(std::size_t i) const {
-  AgentState s;
-  s.id = static_cast<std::int32_t>(i);
-  s.step = step_;
-  s.position = positions_[i];
-  s.velocity = velocities_[i];
-  s.preferredVelocity = decisions_[i].preferredVelocity;
-  s.waypoint = decisions_[i].waypoint;
-  s.mode = decisions_[i].mode;
-  s.waitingCorridor = decisions_[i].waitingCorridor;
-  s.waitingDirection = decisions_[i].waitingDirection;
-  return s;
+  fleet_.publishTo(bus_, 0);
 }
 
 void Simulation::step() {
   if (finished()) return;
   bus_.advance();
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    bus_.deliver(positions_[i], static_cast<int>(i), inbox_.states);
-    bus_.deliverTokens(agents_[i].corridorOfInterest(), inbox_.tokens);
-    decisions_[i] =
-        agents_[i].decide(*world_, step_, SelfState{positions_[i], velocities_[i]}, inbox_);
-  }
-  const double dt = world_->params.dt;
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    velocities_[i] = decisions_[i].velocity;
-    positions_[i] += velocities_[i] * dt;
-  }
+  fleet_.step(step_, bus_);
   ++step_;
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    bus_.publish(stateOf(i));
-    if (decisions_[i].token) bus_.publish(*decisions_[i].token);
-  }
-  monitor_.observe(step_, positions_, velocities_);
+  fleet_.publishTo(bus_, step_);
+  monitor_.observe(step_, fleet_.positions(), fleet_.velocities());
 }
 
 }  // namespace corca

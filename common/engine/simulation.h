@@ -1,18 +1,19 @@
 // The in-process engine (paper, Algorithm 1's loop): synchronous steps in which every agent
 // decides from the messages of the previous step, then all move p += v dt. Pure and
-// deterministic; the caller owns the clock and times the steps.
+// deterministic; the caller owns the clock and times the steps. The DDS runtime runs the same
+// AgentBlock per process and the same RunMonitor in the sim host.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "common/engine/agent_block.h"
 #include "common/engine/local_bus.h"
 #include "common/engine/run_monitor.h"
 #include "common/engine/static_world.h"
 #include "common/map/scenario.h"
 #include "common/plan/fleet_plan.h"
-#include "common/policy/agent.h"
 
 namespace corca {
 
@@ -27,23 +28,17 @@ class Simulation {
 
   const StaticWorld& world() const { return *world_; }
   const RunMonitor& monitor() const { return monitor_; }
-  const std::vector<Vec2>& positions() const { return positions_; }
-  const std::vector<Vec2>& velocities() const { return velocities_; }
-  const std::vector<Decision>& lastDecisions() const { return decisions_; }
-  std::size_t agentCount() const { return agents_.size(); }
+  const std::vector<Vec2>& positions() const { return fleet_.positions(); }
+  const std::vector<Vec2>& velocities() const { return fleet_.velocities(); }
+  const std::vector<Decision>& lastDecisions() const { return fleet_.lastDecisions(); }
+  std::size_t agentCount() const { return fleet_.size(); }
 
  private:
-  AgentState stateOf(std::size_t i) const;
-
   std::shared_ptr<const StaticWorld> world_;
-  std::vector<Agent> agents_;
-  std::vector<Vec2> positions_;
-  std::vector<Vec2> velocities_;
-  std::vector<Decision> decisions_;
+  AgentBlock fleet_;
   LocalBus bus_;
   RunMonitor monitor_;
   std::int64_t step_ = 0;
-  Inbox inbox_;
 };
 
 }  // namespace corca

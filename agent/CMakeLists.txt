@@ -1,0 +1,2 @@
+add_executable(corca-agent main.cpp agent_process.cpp)
+target_link_libraries(corca-agent PRIVATE corca_dds)

@@ -1,0 +1,200 @@
+#include "agent/agent_process.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <map>
+#include <stdexcept>
+
+#include "common/engine/agent_block.h"
+#include "common/protocol/audience.h"
+#include "dds/convert.h"
+#include "dds/fleet_setup.h"
+#include "dds/ready_roster.h"
+#include "dds/take.h"
+
+namespace corca::agent {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+
+using dds::blockName;
+
+class AgentProcess {
+ public:
+  AgentProcess(const AgentOptions& options, const std::atomic<bool>& stop)
+      : options_(options), stop_(stop), participant_(busOptions(options)) {
+    setupReader_ = participant_.reader(dds::TopicKind::kSetup, wakeup_);
+    tickReader_ = participant_.reader(dds::TopicKind::kTick, wakeup_);
+    readyWriter_ = participant_.writer(dds::TopicKind::kReady);
+    statesWriter_ = participant_.writer(dds::TopicKind::kStates);
+  }
+
+  int run() {
+    const auto& flags = options_.process;
+    fleet_ = dds::awaitSetup(setupReader_, wakeup_, flags.bus.domain, flags.waitSeconds, stop_);
+    const auto agents = static_cast<std::int32_t>(fleet_.tasks.size());
+    if (options_.first + options_.count > agents) {
+      throw std::runtime_error(blockName(options_.first, options_.count) +
+                               ": not in the plan, which has " + std::to_string(agents) +
+                               " agents (0-" + std::to_string(agents - 1) + ")");
+    }
+    statesReader_ = participant_.statesReaderFor(options_.first, options_.count, wakeup_);
+    block_.emplace(fleet_.world, fleet_.tasks, fleet_.plan, options_.first, options_.count);
+    book_.emplace(fleet_.world->params, fleet_.plan);
+    bus_.emplace(busFor(*fleet_.world));
+
+    idl::Ready ready;
+    ready.first_agent(options_.first);
+    ready.agent_count(options_.count);
+    ready.run_id(fleet_.runId);
+    ready.pid(static_cast<std::int32_t>(::getpid()));
+    readyWriter_->write(&ready);
+    spdlog::info("{}: ready for run {}", blockName(options_.first, options_.count), fleet_.runId);
+
+    // The initial states go to everyone: nobody knows where anybody is yet.
+    AgentSet everyone(fleet_.tasks.size());
+    everyone.insertAll(fleet_.tasks.size());
+    publish(0, everyone);
+    for (std::int64_t step = 0;; ++step) {
+      const std::optional<idl::Tick> tick = awaitTick(step);
+      if (!tick) return 130;
+      if (tick->stop()) {
+        spdlog::info("{}: run over at step {} ({})", blockName(options_.first, options_.count),
+                     tick->step(), tick->stop_reason());
+        return 0;
+      }
+      if (!gatherBundles(*tick)) return 130;
+      advance(step);
+      publish(step + 1, audienceOf(*tick));
+    }
+  }
+
+ private:
+  static dds::BusOptions busOptions(const AgentOptions& o) {
+    dds::BusOptions b = o.process.bus;
+    b.name = "corca-agent " + blockName(o.first, o.count);
+    return b;
+  }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(blockName(options_.first, options_.count) + ": " + what);
+  }
+
+  // The tick for `step`; nullopt when interrupted.
+  std::optional<idl::Tick> awaitTick(std::int64_t step) {
+    const auto deadline =
+        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+    std::uint64_t seen = wakeup_.count();
+    bool hostSeen = false;
+    while (!stop_) {
+      for (auto& [tick, info] : dds::takeAll<idl::Tick>(tickReader_)) {
+        if (tick.stop() || tick.step() == step) return tick;
+        if (tick.step() > step)
+          fail("the sim host is ahead (tick " + std::to_string(tick.step()) + ", expected " +
+               std::to_string(step) + ")");
+      }
+      fdds::SubscriptionMatchedStatus matched;
+      tickReader_->get_subscription_matched_status(matched);
+      if (matched.current_count > 0) hostSeen = true;
+      if (hostSeen && matched.current_count == 0) fail("the sim host vanished");
+      if (Clock::now() > deadline) {
+        fail(hostSeen ? "no tick for step " + std::to_string(step) + " within the wait"
+                      : "no sim host on DDS domain " + std::to_string(options_.process.bus.domain));
+      }
+      seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
+    }
+    return std::nullopt;
+  }
+
+  // Waits until every bundle of the tick's step addressed to this block has arrived.
+  bool gatherBundles(const idl::Tick& tick) {
+    std::int32_t due = -1;
+    for (std::size_t p = 0; p < tick.process_first().size(); ++p)
+      if (tick.process_first()[p] == options_.first) due = tick.bundles_due()[p];
+    if (due < 0) fail("the sim host does not know this process");
+    const auto deadline =
+        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+    std::uint64_t seen = wakeup_.count();
+    auto& arrived = pending_[tick.step()];
+    while (!stop_) {
+      for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
+        if (bundle.step() >= tick.step()) pending_[bundle.step()].push_back(std::move(bundle));
+      }
+      if (static_cast<std::int32_t>(arrived.size()) >= due) return true;
+      if (Clock::now() > deadline)
+        fail("step " + std::to_string(tick.step()) + ": " + std::to_string(arrived.size()) +
+             " of " + std::to_string(due) + " neighbour bundles arrived within the wait");
+      seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+
+  void advance(std::int64_t step) {
+    LocalBus& bus = *bus_;
+    block_->publishTo(bus, step);
+    for (const idl::StateBundle& b : pending_[step]) {
+      for (const idl::AgentState& s : b.states()) bus.publish(dds::fromIdl(s));
+      for (const idl::CorridorToken& t : b.tokens()) bus.publish(dds::fromIdl(t));
+    }
+    pending_.erase(pending_.begin(), pending_.upper_bound(step));
+    bus.advance();
+    block_->step(step, bus);
+  }
+
+  AgentSet audienceOf(const idl::Tick& tick) {
+    lastPositions_.clear();
+    const auto& p = tick.positions();
+    for (std::size_t i = 0; i + 1 < p.size(); i += 2) lastPositions_.emplace_back(p[i], p[i + 1]);
+    AgentSet audience(fleet_.tasks.size());
+    const auto& decisions = block_->lastDecisions();
+    for (std::size_t i = 0; i < block_->size(); ++i) {
+      const CorridorToken* token = decisions[i].token ? &*decisions[i].token : nullptr;
+      book_->address(block_->positions()[i], token, lastPositions_, audience);
+    }
+    return audience;
+  }
+
+  void publish(std::int64_t step, AgentSet audience) {
+    // The block's own agents hear each other inside the process.
+    audience.erase(options_.first, options_.count);
+    idl::StateBundle bundle;
+    bundle.first_agent(options_.first);
+    bundle.step(step);
+    bundle.audience(audience.words());
+    for (const AgentState& s : block_->states(step)) bundle.states().push_back(dds::toIdl(s));
+    for (const CorridorToken& t : block_->tokens()) bundle.tokens().push_back(dds::toIdl(t, step));
+    const auto rc =
+        statesWriter_->write(&bundle, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+    if (rc != ReturnCode_t::RETCODE_OK)
+      fail("cannot publish the states of step " + std::to_string(step) + " rc " +
+           std::to_string(rc()));
+  }
+
+  AgentOptions options_;
+  const std::atomic<bool>& stop_;
+  dds::Wakeup wakeup_;
+  dds::Participant participant_;
+  fdds::DataReader* setupReader_ = nullptr;
+  fdds::DataReader* tickReader_ = nullptr;
+  fdds::DataReader* statesReader_ = nullptr;
+  fdds::DataWriter* readyWriter_ = nullptr;
+  fdds::DataWriter* statesWriter_ = nullptr;
+  dds::Fleet fleet_;
+  std::optional<AgentBlock> block_;
+  std::optional<AddressBook> book_;
+  std::optional<LocalBus> bus_;
+  std::map<std::int64_t, std::vector<idl::StateBundle>> pending_;
+  std::vector<Vec2> lastPositions_;
+};
+
+}  // namespace
+
+int runAgentProcess(const AgentOptions& options, const std::atomic<bool>& stop) {
+  AgentProcess process(options, stop);
+  return process.run();
+}
+
+}  // namespace corca::agent

@@ -1,0 +1,24 @@
+// corca-agent: one process hosting a block of agents (docs/dds-runtime.md). It receives the
+// coordinator's setup, then each step: waits for the sim host's tick, gathers the bundles
+// addressed to its agents, steps them with the same AgentBlock as the in-process engine, and
+// publishes one addressed bundle of their states and tokens.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+#include "dds/bus_flags.h"
+
+namespace corca::agent {
+
+struct AgentOptions {
+  dds::ProcessFlags process;
+  std::int32_t first = 0;
+  std::int32_t count = 1;
+};
+
+// Runs until the sim host says stop (returns 0) or `stop` is set (returns 130). Throws
+// std::runtime_error (or InputError) with a message naming what is missing or inconsistent.
+int runAgentProcess(const AgentOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace corca::agent

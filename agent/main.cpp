@@ -1,0 +1,52 @@
+// corca-agent --id I | --ids A-B: hosts one agent, or a block of agents behind one DDS
+// participant (several participants per process is the worst shape for Fast DDS).
+#include <CLI/CLI.hpp>
+#include <charconv>
+
+#include "agent/agent_process.h"
+#include "dds/process_main.h"
+
+namespace {
+
+bool parseRange(const std::string& text, std::int32_t& first, std::int32_t& count) {
+  const auto dash = text.find('-');
+  if (dash == std::string::npos) return false;
+  std::int32_t last = 0;
+  const auto a = std::from_chars(text.data(), text.data() + dash, first);
+  const auto b = std::from_chars(text.data() + dash + 1, text.data() + text.size(), last);
+  if (a.ec != std::errc() || a.ptr != text.data() + dash || b.ec != std::errc() ||
+      b.ptr != text.data() + text.size() || first < 0 || last < first)
+    return false;
+  count = last - first + 1;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"corca-agent: the agents of one robot (or a block of simulated ones) over DDS"};
+  corca::agent::AgentOptions options;
+  std::int32_t id = -1;
+  std::string ids;
+  auto* idFlag =
+      app.add_option("--id", id, "The agent this process hosts")->check(CLI::NonNegativeNumber);
+  auto* idsFlag = app.add_option("--ids", ids, "A block of agents A-B (inclusive) to host");
+  idFlag->excludes(idsFlag);
+  corca::dds::addProcessFlags(app, options.process);
+  try {
+    app.parse(argc, argv);
+    if (idFlag->count() == 0 && idsFlag->count() == 0) throw CLI::RequiredError("--id or --ids");
+    if (idsFlag->count() > 0 && !parseRange(ids, options.first, options.count))
+      throw CLI::ValidationError("--ids", "expected A-B with 0 <= A <= B, got '" + ids + "'");
+    if (idFlag->count() > 0) {
+      options.first = id;
+      options.count = 1;
+    }
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? corca::dds::kExitOk : corca::dds::kExitUsage;
+  }
+  return corca::dds::runProcess(
+      "corca-agent", options.process.logLevel,
+      [&](const std::atomic<bool>& stop) { return corca::agent::runAgentProcess(options, stop); });
+}

@@ -1,0 +1,78 @@
+#include "common/engine/agent_block.h"
+
+#include <stdexcept>
+
+namespace corca {
+
+AgentBlock::AgentBlock(std::shared_ptr<const StaticWorld> world,
+                       const std::vector<AgentTask>& tasks, const FleetPlan& plan,
+                       std::int32_t first, std::int32_t count)
+    : world_(std::move(world)), first_(first) {
+  if (first < 0 || count < 0 ||
+      static_cast<std::size_t>(first) + static_cast<std::size_t>(count) > tasks.size()) {
+    throw std::invalid_argument("agent block outside the fleet");
+  }
+  const Behaviour behaviour = behaviourOf(world_->params.algorithm);
+  agents_.reserve(static_cast<std::size_t>(count));
+  for (std::int32_t id = first; id < first + count; ++id) {
+    const auto i = static_cast<std::size_t>(id);
+    agents_.emplace_back(id, tasks[i].goal, plan.agents[i], behaviour);
+    positions_.push_back(tasks[i].start);
+    velocities_.push_back(Vec2::Zero());
+    Decision initial;
+    initial.waypoint = tasks[i].goal;
+    decisions_.push_back(initial);
+  }
+}
+
+AgentState AgentBlock::stateOf(std::size_t local, std::int64_t step) const {
+  const Decision& d = decisions_[local];
+  AgentState s;
+  s.id = agents_[local].id();
+  s.step = step;
+  s.position = positions_[local];
+  s.velocity = velocities_[local];
+  s.preferredVelocity = d.preferredVelocity;
+  s.waypoint = d.waypoint;
+  s.mode = d.mode;
+  s.waitingCorridor = d.waitingCorridor;
+  s.waitingDirection = d.waitingDirection;
+  return s;
+}
+
+std::vector<AgentState> AgentBlock::states(std::int64_t step) const {
+  std::vector<AgentState> out;
+  out.reserve(agents_.size());
+  for (std::size_t i = 0; i < agents_.size(); ++i) out.push_back(stateOf(i, step));
+  return out;
+}
+
+std::vector<CorridorToken> AgentBlock::tokens() const {
+  std::vector<CorridorToken> out;
+  for (const Decision& d : decisions_)
+    if (d.token) out.push_back(*d.token);
+  return out;
+}
+
+void AgentBlock::publishTo(LocalBus& bus, std::int64_t step) const {
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    bus.publish(stateOf(i, step));
+    if (decisions_[i].token) bus.publish(*decisions_[i].token);
+  }
+}
+
+void AgentBlock::step(std::int64_t step, LocalBus& bus) {
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    bus.deliver(positions_[i], agents_[i].id(), inbox_.states);
+    bus.deliverTokens(agents_[i].corridorOfInterest(), inbox_.tokens);
+    decisions_[i] =
+        agents_[i].decide(*world_, step, SelfState{positions_[i], velocities_[i]}, inbox_);
+  }
+  const double dt = world_->params.dt;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    velocities_[i] = decisions_[i].velocity;
+    positions_[i] += velocities_[i] * dt;
+  }
+}
+
+}  // namespace corca

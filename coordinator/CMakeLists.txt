@@ -1,0 +1,2 @@
+add_executable(corca-coordinator main.cpp coordinator.cpp)
+target_link_libraries(corca-coordinator PRIVATE corca_dds corca_app)

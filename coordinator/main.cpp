@@ -1,0 +1,25 @@
+// corca-coordinator: plans an instance once and hands the plan to the fleet over DDS.
+#include <CLI/CLI.hpp>
+
+#include "coordinator/coordinator.h"
+#include "dds/process_main.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"corca-coordinator: computes and distributes the fleet's plan over DDS"};
+  corca::coordinator::CoordinatorOptions options;
+  options.instance.addTo(app);
+  app.add_option("--plan", options.planPath, "Use this plan file (corca plan) instead of planning")
+      ->check(CLI::ExistingFile);
+  options.params.addTo(app);
+  corca::dds::addProcessFlags(app, options.process);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? corca::dds::kExitOk : corca::dds::kExitUsage;
+  }
+  return corca::dds::runProcess("corca-coordinator", options.process.logLevel,
+                                [&](const std::atomic<bool>& stop) {
+                                  return corca::coordinator::runCoordinator(options, stop);
+                                });
+}

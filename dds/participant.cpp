@@ -1,0 +1,256 @@
+#include "dds/participant.h"
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <stdexcept>
+
+#include "dds/audience_filter.h"
+#include "idl/corca_messagesPubSubTypes.h"
+
+namespace corca::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+struct TopicSpec {
+  const char* name;
+  int depth;  // history per instance
+};
+
+// docs/dds-runtime.md, Topics and QoS: every topic is reliable and transient-local, so a process
+// that matches late still gets what it needs (the setup, the ready notes, the initial states, the
+// last tick). Depths: one setup, one note per process, a few steps of states per process (lock-
+// step keeps at most two in flight), the latest tick.
+TopicSpec specOf(TopicKind kind) {
+  switch (kind) {
+    case TopicKind::kSetup:
+      return {"corca/setup", 1};
+    case TopicKind::kReady:
+      return {"corca/ready", 1};
+    case TopicKind::kStates:
+      return {"corca/states", 8};
+    case TopicKind::kTick:
+      return {"corca/tick", 1};
+  }
+  return {"corca/unknown", 1};
+}
+
+fdds::TypeSupport typeOf(TopicKind kind) {
+  switch (kind) {
+    case TopicKind::kSetup:
+      return fdds::TypeSupport(new idl::FleetSetupPubSubType());
+    case TopicKind::kReady:
+      return fdds::TypeSupport(new idl::ReadyPubSubType());
+    case TopicKind::kStates:
+      return fdds::TypeSupport(new idl::StateBundlePubSubType());
+    case TopicKind::kTick:
+      return fdds::TypeSupport(new idl::TickPubSubType());
+  }
+  return {};
+}
+
+// Fast DDS's default of 10 instances would silently hide all but ten processes; one instance per
+// process (or per agent block) up to kMaxProcesses.
+constexpr std::int32_t kMaxProcesses = 4096;
+
+void applyLimits(fdds::ResourceLimitsQosPolicy& limits, TopicKind kind) {
+  limits.max_instances = kMaxProcesses;
+  limits.max_samples_per_instance = specOf(kind).depth;
+  limits.max_samples = kMaxProcesses * specOf(kind).depth;
+  limits.allocated_samples = 16;
+}
+
+Duration_t seconds(double s) {
+  const auto whole = static_cast<std::int32_t>(s);
+  return Duration_t(whole, static_cast<std::uint32_t>((s - whole) * 1e9));
+}
+
+fdds::DomainParticipantQos participantQos(const BusOptions& options) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  qos.name(options.name);
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration = seconds(options.leaseSeconds);
+  discovery.leaseDuration_announcementperiod = seconds(options.leaseSeconds / 4.0);
+  if (options.transport == "udp") {
+    // Loopback only: a test or a demo never sends a packet off the machine.
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.push_back("127.0.0.1");
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports = {udp};
+  } else if (options.transport == "shm") {
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.push_back("127.0.0.1");
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports = {shm, udp};
+  } else if (options.transport != "profile") {
+    throw std::invalid_argument("unknown transport '" + options.transport +
+                                "' (expected udp, shm or profile)");
+  }
+  return qos;
+}
+
+}  // namespace
+
+void Wakeup::notify() {
+  {
+    std::lock_guard lock(mutex_);
+    ++count_;
+  }
+  cv_.notify_all();
+}
+
+std::uint64_t Wakeup::waitAfter(std::uint64_t seen, std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  cv_.wait_for(lock, timeout, [&] { return count_ != seen; });
+  return count_;
+}
+
+std::uint64_t Wakeup::count() const {
+  std::lock_guard lock(mutex_);
+  return count_;
+}
+
+class Participant::ReaderListener : public fdds::DataReaderListener {
+ public:
+  explicit ReaderListener(Wakeup& wakeup) : wakeup_(wakeup) {}
+  void on_data_available(fdds::DataReader*) override { wakeup_.notify(); }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus&) override {
+    wakeup_.notify();
+  }
+
+ private:
+  Wakeup& wakeup_;
+};
+
+Participant::Participant(const BusOptions& options) : options_(options) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (options.transport == "profile") {
+    if (options.profileFile.empty() ||
+        factory->load_XML_profiles_file(options.profileFile) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("cannot load Fast DDS profile '" + options.profileFile + "'");
+    }
+  }
+  if (options.domain < 0 || options.domain > 232)
+    throw std::invalid_argument("DDS domain must be 0 to 232, got " +
+                                std::to_string(options.domain));
+  participant_ = factory->create_participant(options.domain, participantQos(options), this,
+                                             fdds::StatusMask::none());
+  if (!participant_) throw std::runtime_error("cannot create a DDS participant");
+  registerAudienceFilter(*participant_);
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher");
+  topics_.assign(4, nullptr);
+}
+
+Participant::~Participant() {
+  if (!participant_) return;
+  participant_->set_listener(nullptr);
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::topic(TopicKind kind) {
+  auto& slot = topics_[static_cast<std::size_t>(kind)];
+  if (slot) return slot;
+  fdds::TypeSupport type = typeOf(kind);
+  // Type objects travel in discovery otherwise, and Fast DDS 2.9's type-object factory is not
+  // safe against concurrent discovery threads (seen crashing); corca's types are fixed at build.
+  type->auto_fill_type_object(false);
+  type->auto_fill_type_information(false);
+  type.register_type(participant_);
+  slot =
+      participant_->create_topic(specOf(kind).name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (!slot) throw std::runtime_error(std::string("cannot create topic ") + specOf(kind).name);
+  return slot;
+}
+
+fdds::DataWriter* Participant::writer(TopicKind kind) {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = specOf(kind).depth;
+  applyLimits(qos.resource_limits(), kind);
+  // A lost datagram is repaired after one heartbeat period; the default 3 s would stall a step.
+  qos.reliable_writer_qos().times.heartbeatPeriod = seconds(0.05);
+  // Writers evaluate every reader's addressing filter, however many processes there are.
+  qos.writer_resource_limits().reader_filters_allocation =
+      eprosima::fastrtps::ResourceLimitedContainerConfig(0, 1024u, 8u);
+  // The setup is large (the whole plan) and goes out in fragments.
+  if (kind == TopicKind::kSetup) qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+  fdds::DataWriter* w = publisher_->create_datawriter(topic(kind), qos);
+  if (!w) throw std::runtime_error(std::string("cannot create writer for ") + specOf(kind).name);
+  return w;
+}
+
+namespace {
+
+fdds::DataReaderQos readerQos(TopicKind kind) {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = specOf(kind).depth;
+  applyLimits(qos.resource_limits(), kind);
+  return qos;
+}
+
+}  // namespace
+
+fdds::DataReader* Participant::reader(TopicKind kind, Wakeup& wakeup) {
+  listeners_.push_back(std::make_unique<ReaderListener>(wakeup));
+  fdds::DataReader* r =
+      subscriber_->create_datareader(topic(kind), readerQos(kind), listeners_.back().get());
+  if (!r) throw std::runtime_error(std::string("cannot create reader for ") + specOf(kind).name);
+  return r;
+}
+
+fdds::DataReader* Participant::statesReaderFor(std::int32_t first, std::int32_t count,
+                                               Wakeup& wakeup) {
+  if (!filtered_) {
+    filtered_ = participant_->create_contentfilteredtopic(
+        "corca/states/addressed", topic(TopicKind::kStates), kAudienceExpression,
+        {std::to_string(first), std::to_string(count)}, kAudienceFilterClass);
+    if (!filtered_) throw std::runtime_error("cannot create the addressed states topic");
+  }
+  listeners_.push_back(std::make_unique<ReaderListener>(wakeup));
+  fdds::DataReader* r = subscriber_->create_datareader(filtered_, readerQos(TopicKind::kStates),
+                                                       listeners_.back().get());
+  if (!r) throw std::runtime_error("cannot create the addressed states reader");
+  return r;
+}
+
+void Participant::onPeerLost(
+    std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&)> callback) {
+  std::lock_guard lock(peerMutex_);
+  peerLost_ = std::move(callback);
+}
+
+eprosima::fastrtps::rtps::GuidPrefix_t Participant::prefix() const {
+  return participant_->guid().guidPrefix;
+}
+
+void Participant::on_participant_discovery(
+    fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+  if (info.status != Status::REMOVED_PARTICIPANT && info.status != Status::DROPPED_PARTICIPANT)
+    return;
+  std::lock_guard lock(peerMutex_);
+  if (peerLost_) peerLost_(info.info.m_guid.guidPrefix);
+}
+
+eprosima::fastrtps::rtps::GuidPrefix_t writerPrefix(const fdds::SampleInfo& info) {
+  return info.sample_identity.writer_guid().guidPrefix;
+}
+
+}  // namespace corca::dds

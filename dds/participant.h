@@ -1,0 +1,92 @@
+// One DDS participant per process (docs/dds-runtime.md): the transport (UDP on 127.0.0.1 by
+// default, shared memory, or a deployment's XML profile), the lease that tells peers when this
+// process has gone, the corca topics with their QoS, and readers that wake a waiting thread.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace corca::dds {
+
+struct BusOptions {
+  int domain = 0;
+  std::string transport = "udp";  // udp (127.0.0.1 only), shm, or profile (Fast DDS XML default)
+  std::string profileFile;        // for transport "profile": the XML file to load
+  double leaseSeconds = 2.0;      // peers give this process up after this long without news
+  std::string name = "corca";
+};
+
+// Wakes a thread waiting for data on any of several readers.
+class Wakeup {
+ public:
+  void notify();
+  // Waits until notify() was called after `seen` or `timeout` passes; returns the new count.
+  std::uint64_t waitAfter(std::uint64_t seen, std::chrono::milliseconds timeout);
+  std::uint64_t count() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::uint64_t count_ = 0;
+};
+
+enum class TopicKind { kSetup, kReady, kStates, kTick };
+
+class Participant : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  explicit Participant(const BusOptions& options);
+  ~Participant() override;
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DataWriter* writer(TopicKind kind);
+  // A reader whose new data notifies `wakeup`.
+  eprosima::fastdds::dds::DataReader* reader(TopicKind kind, Wakeup& wakeup);
+  // The states reader of a process hosting first .. first + count - 1: only bundles addressed to
+  // those agents arrive (dds/audience_filter.h).
+  eprosima::fastdds::dds::DataReader* statesReaderFor(std::int32_t first, std::int32_t count,
+                                                      Wakeup& wakeup);
+
+  // Called from a Fast DDS thread when a remote participant is gone (lease expired or it left).
+  void onPeerLost(std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&)> callback);
+  eprosima::fastrtps::rtps::GuidPrefix_t prefix() const;
+
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+
+ private:
+  class ReaderListener;
+  eprosima::fastdds::dds::Topic* topic(TopicKind kind);
+
+  BusOptions options_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::vector<eprosima::fastdds::dds::Topic*> topics_;
+  eprosima::fastdds::dds::ContentFilteredTopic* filtered_ = nullptr;
+  std::vector<std::unique_ptr<ReaderListener>> listeners_;
+  std::mutex peerMutex_;
+  std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&)> peerLost_;
+};
+
+// The participant prefix of the writer that sent a sample (to tell processes apart).
+eprosima::fastrtps::rtps::GuidPrefix_t writerPrefix(const eprosima::fastdds::dds::SampleInfo& info);
+
+}  // namespace corca::dds

@@ -1,0 +1,23 @@
+// What every corca DDS process does around its work: logging to stderr at the chosen level,
+// SIGINT and SIGTERM turned into a stop flag so participants are deleted cleanly (no leftover
+// shared-memory segments), and errors turned into one line and the documented exit codes.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+namespace corca::dds {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitInvalidInput = 3;
+inline constexpr int kExitRuntime = 4;
+inline constexpr int kExitInterrupted = 130;
+
+// Runs `work` with the stop flag that signals set; returns its exit code or, for an exception,
+// prints "<program>: error: <what>" and returns kExitInvalidInput (InputError) or kExitRuntime.
+int runProcess(const std::string& program, const std::string& logLevel,
+               const std::function<int(const std::atomic<bool>& stop)>& work);
+
+}  // namespace corca::dds

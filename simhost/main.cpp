@@ -1,0 +1,25 @@
+// corca-simhost: steps the shared clock of a distributed run and prints its result.
+#include <CLI/CLI.hpp>
+
+#include "dds/process_main.h"
+#include "simhost/sim_host.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"corca-simhost: the clock and referee of a corca run over DDS"};
+  corca::simhost::SimHostOptions options;
+  app.add_flag("--realtime", options.realtime,
+               "Pace steps at dt of wall-clock time instead of as fast as the agents go");
+  app.add_flag("--tolerate-loss", options.tolerateLoss,
+               "Keep going when an agent process vanishes; its agents become static obstacles");
+  app.add_option("--result", options.resultPath, "Also write the result line to this file");
+  corca::dds::addProcessFlags(app, options.process);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? corca::dds::kExitOk : corca::dds::kExitUsage;
+  }
+  return corca::dds::runProcess(
+      "corca-simhost", options.process.logLevel,
+      [&](const std::atomic<bool>& stop) { return corca::simhost::runSimHost(options, stop); });
+}

@@ -1,0 +1,340 @@
+#include "simhost/sim_host.h"
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "common/engine/run_monitor.h"
+#include "common/protocol/audience.h"
+#include "dds/convert.h"
+#include "dds/fleet_setup.h"
+#include "dds/process_main.h"
+#include "dds/ready_roster.h"
+#include "dds/take.h"
+#include "io/map_files.h"
+#include "io/plan_io.h"
+#include "io/result_io.h"
+
+namespace corca::simhost {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using Prefix = eprosima::fastrtps::rtps::GuidPrefix_t;
+
+using dds::idList;
+
+struct Process {
+  std::int32_t first = 0;
+  std::int32_t count = 0;
+  Prefix prefix;
+  std::int32_t pid = 0;
+  bool lost = false;
+};
+
+// A run ends early, not by the monitor's rules: a process vanished or stopped answering.
+struct Abort {
+  std::string reason;  // stop_reason
+  std::string detail;
+  std::vector<std::int32_t> lost;
+};
+
+class SimHost {
+ public:
+  SimHost(const SimHostOptions& options, const std::atomic<bool>& stop)
+      : options_(options), stop_(stop), participant_(busOptions(options)) {
+    setupReader_ = participant_.reader(dds::TopicKind::kSetup, wakeup_);
+    readyReader_ = participant_.reader(dds::TopicKind::kReady, wakeup_);
+    statesReader_ = participant_.reader(dds::TopicKind::kStates, wakeup_);
+    tickWriter_ = participant_.writer(dds::TopicKind::kTick);
+    readyWriter_ = participant_.writer(dds::TopicKind::kReady);
+    statesWriter_ = participant_.writer(dds::TopicKind::kStates);
+    participant_.onPeerLost([this](const Prefix& prefix) {
+      {
+        std::lock_guard lock(lostMutex_);
+        lostPrefixes_.push_back(prefix);
+      }
+      wakeup_.notify();
+    });
+  }
+
+  int run() {
+    const auto& flags = options_.process;
+    fleet_ = dds::awaitSetup(setupReader_, wakeup_, flags.bus.domain, flags.waitSeconds, stop_);
+    const Params& params = fleet_.world->params;
+    agents_ = fleet_.tasks.size();
+    std::vector<Vec2> goals;
+    for (const AgentTask& t : fleet_.tasks) goals.push_back(t.goal);
+    monitor_.emplace(fleet_.world->grid, params, goals);
+    book_.emplace(params, fleet_.plan);
+    states_.assign(agents_, AgentState{});
+
+    idl::Ready ready;
+    ready.first_agent(-1);
+    ready.run_id(fleet_.runId);
+    ready.pid(static_cast<std::int32_t>(::getpid()));
+    readyWriter_->write(&ready);
+    awaitProcesses();
+    spdlog::info("{} agents in {} processes; stepping", agents_, processes_.size());
+
+    std::optional<Abort> abort = collect(0);
+    const auto start = Clock::now();
+    std::int64_t step = 0;
+    while (!abort && !monitor_->finished() && !stop_) {
+      if (options_.realtime) {
+        std::this_thread::sleep_until(
+            start + std::chrono::duration<double>(static_cast<double>(step) * params.dt));
+      }
+      publishTick(step, false, "");
+      abort = collect(step + 1);
+      if (abort) break;
+      ++step;
+      observe(step);
+      if (options_.tolerateLoss && allLiveArrived()) break;
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    return finish(step, wall, abort);
+  }
+
+ private:
+  static dds::BusOptions busOptions(const SimHostOptions& o) {
+    dds::BusOptions b = o.process.bus;
+    b.name = "corca-simhost";
+    return b;
+  }
+
+  void awaitProcesses() {
+    const auto deadline =
+        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+    dds::ReadyRoster roster(agents_, fleet_.runId);
+    std::uint64_t seen = wakeup_.count();
+    for (;;) {
+      if (stop_) throw std::runtime_error("interrupted while waiting for the agents");
+      for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader_))
+        roster.add(note, dds::writerPrefix(info));
+      if (roster.agentsComplete()) break;
+      if (Clock::now() > deadline)
+        throw std::runtime_error(dds::idList(roster.missing()) +
+                                 " never reported ready on DDS domain " +
+                                 std::to_string(options_.process.bus.domain));
+      seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
+    }
+    for (const dds::HostedBlock& b : roster.blocks())
+      processes_.push_back(Process{b.first, b.count, b.prefix, b.pid, false});
+  }
+
+  // Marks processes whose participant is gone; returns an abort unless losses are tolerated.
+  std::optional<Abort> checkLosses() {
+    std::vector<Prefix> gone;
+    {
+      std::lock_guard lock(lostMutex_);
+      gone.swap(lostPrefixes_);
+    }
+    std::vector<std::int32_t> lostNow;
+    for (const Prefix& prefix : gone) {
+      for (Process& p : processes_) {
+        if (p.lost || !(p.prefix == prefix)) continue;
+        p.lost = true;
+        for (std::int32_t id = p.first; id < p.first + p.count; ++id) lostNow.push_back(id);
+      }
+    }
+    if (lostNow.empty()) return std::nullopt;
+    std::sort(lostNow.begin(), lostNow.end());
+    lost_.insert(lost_.end(), lostNow.begin(), lostNow.end());
+    std::sort(lost_.begin(), lost_.end());
+    spdlog::warn("lost {} (no news for {} s)", idList(lostNow), options_.process.bus.leaseSeconds);
+    if (options_.tolerateLoss) return std::nullopt;
+    return Abort{"agent_lost", idList(lostNow) + " vanished (DDS lease expired)", lost_};
+  }
+
+  // Waits for the bundle of `step` from every live process.
+  std::optional<Abort> collect(std::int64_t step) {
+    const auto deadline =
+        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+    std::uint64_t seen = wakeup_.count();
+    for (;;) {
+      for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
+        if (bundle.step() < step || dds::writerPrefix(info) == participant_.prefix()) continue;
+        inbox_[bundle.step()][bundle.first_agent()] = std::move(bundle);
+      }
+      if (auto abort = checkLosses()) return abort;
+      auto& got = inbox_[step];
+      std::vector<std::int32_t> missing;
+      for (const Process& p : processes_) {
+        if (p.lost) {
+          if (!got.count(p.first)) got[p.first] = ghostBundle(p, step);
+          continue;
+        }
+        if (!got.count(p.first))
+          for (std::int32_t id = p.first; id < p.first + p.count; ++id) missing.push_back(id);
+      }
+      if (missing.empty()) break;
+      if (stop_) return Abort{"interrupted", "the sim host was stopped", lost_};
+      if (Clock::now() > deadline)
+        return Abort{"agent_timeout",
+                     idList(missing) + " sent no state for step " + std::to_string(step) +
+                         " within " + fmt::format("{:g}", options_.process.waitSeconds) + " s",
+                     lost_};
+      seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
+    }
+    for (auto& [first, bundle] : inbox_[step])
+      for (const idl::AgentState& s : bundle.states())
+        if (s.id() >= 0 && static_cast<std::size_t>(s.id()) < agents_)
+          states_[static_cast<std::size_t>(s.id())] = dds::fromIdl(s);
+    countConflicts(inbox_[step]);
+    return std::nullopt;
+  }
+
+  // A lost process's agents stand where they were last seen, so the others keep stepping.
+  idl::StateBundle ghostBundle(const Process& p, std::int64_t step) {
+    idl::StateBundle b;
+    b.first_agent(p.first);
+    b.step(step);
+    AgentSet audience(agents_);
+    std::vector<Vec2> positions;
+    for (const AgentState& s : states_) positions.push_back(s.position);
+    for (std::int32_t id = p.first; id < p.first + p.count; ++id) {
+      AgentState s = states_[static_cast<std::size_t>(id)];
+      s.step = step;
+      s.velocity = Vec2::Zero();
+      s.preferredVelocity = Vec2::Zero();
+      s.waitingCorridor = -1;
+      book_->address(s.position, nullptr, positions, audience);
+      b.states().push_back(dds::toIdl(s));
+    }
+    audience.erase(p.first, p.count);
+    b.audience(audience.words());
+    statesWriter_->write(&b);
+    return b;
+  }
+
+  // The protocol's guarantee, checked across processes: never both directions inside.
+  void countConflicts(const std::map<std::int32_t, idl::StateBundle>& bundles) {
+    std::map<std::int32_t, int> inside;  // corridor -> direction bits
+    for (const auto& [first, bundle] : bundles)
+      for (const idl::CorridorToken& t : bundle.tokens())
+        if (t.status() == static_cast<std::uint8_t>(TokenStatus::kEntered))
+          inside[t.corridor()] |= 1 << (t.direction() & 1);
+    for (const auto& [corridor, bits] : inside) {
+      if (bits == 3) {
+        ++corridorConflicts_;
+        spdlog::error("corridor {} entered from both sides", corridor);
+      }
+    }
+  }
+
+  void publishTick(std::int64_t step, bool stop, const std::string& reason) {
+    idl::Tick tick;
+    tick.step(step);
+    tick.stop(stop);
+    tick.stop_reason(reason);
+    if (!stop) {
+      std::vector<float>& positions = tick.positions();
+      positions.reserve(2 * agents_);
+      for (const AgentState& s : states_) {
+        positions.push_back(static_cast<float>(s.position.x()));
+        positions.push_back(static_cast<float>(s.position.y()));
+      }
+      for (const Process& p : processes_) {
+        if (p.lost) continue;
+        std::int32_t due = 0;
+        for (const auto& [first, bundle] : inbox_[step])
+          if (AgentSet::fromWords(bundle.audience()).intersects(p.first, p.count)) ++due;
+        tick.process_first().push_back(p.first);
+        tick.bundles_due().push_back(due);
+      }
+      inbox_.erase(inbox_.begin(), inbox_.lower_bound(step));
+    }
+    tickWriter_->write(&tick);
+  }
+
+  void observe(std::int64_t step) {
+    positions_.resize(agents_);
+    velocities_.resize(agents_);
+    for (std::size_t i = 0; i < agents_; ++i) {
+      positions_[i] = states_[i].position;
+      velocities_[i] = states_[i].velocity;
+    }
+    monitor_->observe(step, positions_, velocities_);
+  }
+
+  bool allLiveArrived() const {
+    if (lost_.empty()) return false;
+    const auto& atGoal = monitor_->atGoal();
+    for (std::size_t i = 0; i < agents_; ++i)
+      if (!atGoal[i] && !std::binary_search(lost_.begin(), lost_.end(), i)) return false;
+    return true;
+  }
+
+  int finish(std::int64_t step, double wall, const std::optional<Abort>& abort) {
+    std::string reason = abort ? abort->reason : stopReasonName(monitor_->stopReason());
+    if (!abort && options_.tolerateLoss && !lost_.empty() && allLiveArrived())
+      reason = "arrived_except_lost";
+    publishTick(step, true, reason);
+    // Transient-local data dies with its writer: let the agents see the stop first.
+    tickWriter_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+
+    proto::RunResult result =
+        io::makeResult({fleet_.mapName, fleet_.scenName, "dds"}, fleet_.world->params, *monitor_);
+    if (fleet_.plan.guidance.used) *result.mutable_guidance() = io::toProto(fleet_.plan.guidance);
+    result.set_wall_s(wall);
+    result.set_step_ms_mean(step > 0 ? 1e3 * wall / static_cast<double>(step) : 0.0);
+    result.set_processes(static_cast<std::int32_t>(processes_.size()));
+    result.set_corridor_conflicts(corridorConflicts_);
+    for (std::int32_t id : lost_) result.add_lost_agents(id);
+    if (abort || reason == "arrived_except_lost") {
+      result.set_stop_reason(reason);
+      result.set_success(false);
+      result.set_stop_detail(abort ? abort->detail : idList(lost_) + " lost; the rest arrived");
+    }
+    const std::string line = io::toJson(result);
+    std::cout << line << "\n" << std::flush;
+    if (!options_.resultPath.empty()) io::writeTextFile(options_.resultPath, line + "\n");
+    if (abort) {
+      std::cerr << "corca-simhost: error: " << abort->detail << "\n";
+      return dds::kExitRuntime;
+    }
+    return dds::kExitOk;
+  }
+
+  SimHostOptions options_;
+  const std::atomic<bool>& stop_;
+  dds::Wakeup wakeup_;
+  dds::Participant participant_;
+  fdds::DataReader* setupReader_ = nullptr;
+  fdds::DataReader* readyReader_ = nullptr;
+  fdds::DataReader* statesReader_ = nullptr;
+  fdds::DataWriter* tickWriter_ = nullptr;
+  fdds::DataWriter* readyWriter_ = nullptr;
+  fdds::DataWriter* statesWriter_ = nullptr;
+  dds::Fleet fleet_;
+  std::size_t agents_ = 0;
+  std::optional<RunMonitor> monitor_;
+  std::optional<AddressBook> book_;
+  std::vector<Process> processes_;
+  std::vector<AgentState> states_;  // latest state of every agent
+  std::map<std::int64_t, std::map<std::int32_t, idl::StateBundle>> inbox_;
+  std::vector<Vec2> positions_;
+  std::vector<Vec2> velocities_;
+  std::mutex lostMutex_;
+  std::vector<Prefix> lostPrefixes_;
+  std::vector<std::int32_t> lost_;
+  std::int32_t corridorConflicts_ = 0;
+};
+
+}  // namespace
+
+int runSimHost(const SimHostOptions& options, const std::atomic<bool>& stop) {
+  SimHost host(options, stop);
+  return host.run();
+}
+
+}  // namespace corca::simhost

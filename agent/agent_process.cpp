@@ -41,7 +41,7 @@ class AgentProcess {
                                ": not in the plan, which has " + std::to_string(agents) +
                                " agents (0-" + std::to_string(agents - 1) + ")");
     }
-    statesReader_ = participant_.statesReaderFor(options_.first, options_.count, wakeup_);
+    inboxReader_ = participant_.inboxReader(options_.first, wakeup_);
     block_.emplace(fleet_.world, fleet_.tasks, fleet_.plan, options_.first, options_.count);
     book_.emplace(fleet_.world->params, fleet_.plan);
     bus_.emplace(busFor(*fleet_.world));
@@ -54,10 +54,11 @@ class AgentProcess {
     readyWriter_->write(&ready);
     spdlog::info("{}: ready for run {}", blockName(options_.first, options_.count), fleet_.runId);
 
-    // The initial states go to everyone: nobody knows where anybody is yet.
-    AgentSet everyone(fleet_.tasks.size());
-    everyone.insertAll(fleet_.tasks.size());
-    publish(0, everyone);
+    // Everyone starts where the plan says, so the initial states are addressed like any other,
+    // with the starts as the positions one step before.
+    for (const AgentTask& t : fleet_.tasks) lastPositions_.push_back(t.start);
+    std::optional<idl::StateBundle> initial = bundleOf(0, addressed());
+    toSimHost(*initial);
     for (std::int64_t step = 0;; ++step) {
       const std::optional<idl::Tick> tick = awaitTick(step);
       if (!tick) return 130;
@@ -66,9 +67,17 @@ class AgentProcess {
                      tick->step(), tick->stop_reason());
         return 0;
       }
+      if (initial) {
+        // Where the other processes listen is known from the first tick on.
+        toPeers(*initial, *tick);
+        initial.reset();
+      }
       if (!gatherBundles(*tick)) return 130;
       advance(step);
-      publish(step + 1, audienceOf(*tick));
+      readPositions(*tick);
+      const idl::StateBundle next = bundleOf(step + 1, addressed());
+      toSimHost(next);
+      toPeers(next, *tick);
     }
   }
 
@@ -120,7 +129,7 @@ class AgentProcess {
     std::uint64_t seen = wakeup_.count();
     auto& arrived = pending_[tick.step()];
     while (!stop_) {
-      for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
+      for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(inboxReader_)) {
         if (bundle.step() >= tick.step()) pending_[bundle.step()].push_back(std::move(bundle));
       }
       if (static_cast<std::int32_t>(arrived.size()) >= due) return true;
@@ -144,33 +153,51 @@ class AgentProcess {
     block_->step(step, bus);
   }
 
-  AgentSet audienceOf(const idl::Tick& tick) {
+  void readPositions(const idl::Tick& tick) {
     lastPositions_.clear();
     const auto& p = tick.positions();
     for (std::size_t i = 0; i + 1 < p.size(); i += 2) lastPositions_.emplace_back(p[i], p[i + 1]);
+  }
+
+  // Who must hear the block's current states and tokens (common/protocol/audience.h).
+  AgentSet addressed() const {
     AgentSet audience(fleet_.tasks.size());
     const auto& decisions = block_->lastDecisions();
     for (std::size_t i = 0; i < block_->size(); ++i) {
       const CorridorToken* token = decisions[i].token ? &*decisions[i].token : nullptr;
       book_->address(block_->positions()[i], token, lastPositions_, audience);
     }
+    // The block's own agents hear each other inside the process.
+    audience.erase(options_.first, options_.count);
     return audience;
   }
 
-  void publish(std::int64_t step, AgentSet audience) {
-    // The block's own agents hear each other inside the process.
-    audience.erase(options_.first, options_.count);
+  idl::StateBundle bundleOf(std::int64_t step, const AgentSet& audience) const {
     idl::StateBundle bundle;
     bundle.first_agent(options_.first);
     bundle.step(step);
     bundle.audience(audience.words());
     for (const AgentState& s : block_->states(step)) bundle.states().push_back(dds::toIdl(s));
     for (const CorridorToken& t : block_->tokens()) bundle.tokens().push_back(dds::toIdl(t, step));
-    const auto rc =
-        statesWriter_->write(&bundle, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
-    if (rc != ReturnCode_t::RETCODE_OK)
-      fail("cannot publish the states of step " + std::to_string(step) + " rc " +
-           std::to_string(rc()));
+    return bundle;
+  }
+
+  void write(fdds::DataWriter* writer, idl::StateBundle bundle) {
+    if (writer->write(&bundle, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown) !=
+        ReturnCode_t::RETCODE_OK)
+      fail("cannot publish the states of step " + std::to_string(bundle.step()));
+  }
+
+  void toSimHost(const idl::StateBundle& bundle) { write(statesWriter_, bundle); }
+
+  // Into the inbox of every process that hosts one of the bundle's audience.
+  void toPeers(const idl::StateBundle& bundle, const idl::Tick& tick) {
+    const AgentSet audience = AgentSet::fromWords(bundle.audience());
+    for (std::size_t p = 0; p < tick.process_first().size(); ++p) {
+      const std::int32_t first = tick.process_first()[p];
+      if (first != options_.first && audience.intersects(first, tick.process_count()[p]))
+        write(participant_.inboxWriter(first), bundle);
+    }
   }
 
   AgentOptions options_;
@@ -179,7 +206,7 @@ class AgentProcess {
   dds::Participant participant_;
   fdds::DataReader* setupReader_ = nullptr;
   fdds::DataReader* tickReader_ = nullptr;
-  fdds::DataReader* statesReader_ = nullptr;
+  fdds::DataReader* inboxReader_ = nullptr;
   fdds::DataWriter* readyWriter_ = nullptr;
   fdds::DataWriter* statesWriter_ = nullptr;
   dds::Fleet fleet_;

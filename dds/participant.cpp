@@ -9,7 +9,6 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <stdexcept>
 
-#include "dds/audience_filter.h"
 #include "idl/corca_messagesPubSubTypes.h"
 
 namespace corca::dds {
@@ -38,6 +37,8 @@ TopicSpec specOf(TopicKind kind) {
       return {"corca/states", 8};
     case TopicKind::kTick:
       return {"corca/tick", 1};
+    case TopicKind::kInbox:
+      return {"corca/inbox", 8};
   }
   return {"corca/unknown", 1};
 }
@@ -52,6 +53,8 @@ fdds::TypeSupport typeOf(TopicKind kind) {
       return fdds::TypeSupport(new idl::StateBundlePubSubType());
     case TopicKind::kTick:
       return fdds::TypeSupport(new idl::TickPubSubType());
+    case TopicKind::kInbox:
+      return fdds::TypeSupport(new idl::StateBundlePubSubType());
   }
   return {};
 }
@@ -145,11 +148,10 @@ Participant::Participant(const BusOptions& options) : options_(options) {
   participant_ = factory->create_participant(options.domain, participantQos(options), this,
                                              fdds::StatusMask::none());
   if (!participant_) throw std::runtime_error("cannot create a DDS participant");
-  registerAudienceFilter(*participant_);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher");
-  topics_.assign(4, nullptr);
+  topics_.assign(5, nullptr);
 }
 
 Participant::~Participant() {
@@ -174,7 +176,27 @@ fdds::Topic* Participant::topic(TopicKind kind) {
   return slot;
 }
 
+fdds::Topic* Participant::inboxTopic(std::int32_t first) {
+  auto& slot = inboxTopics_[first];
+  if (slot) return slot;
+  fdds::Topic* states = topic(TopicKind::kStates);  // registers the bundle type
+  const std::string name = "corca/inbox/" + std::to_string(first);
+  slot = participant_->create_topic(name, states->get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (!slot) throw std::runtime_error("cannot create topic " + name);
+  return slot;
+}
+
 fdds::DataWriter* Participant::writer(TopicKind kind) {
+  return createWriter(topic(kind), kind);
+}
+
+fdds::DataWriter* Participant::inboxWriter(std::int32_t first) {
+  auto& slot = inboxWriters_[first];
+  if (!slot) slot = createWriter(inboxTopic(first), TopicKind::kInbox);
+  return slot;
+}
+
+fdds::DataWriter* Participant::createWriter(fdds::Topic* topic, TopicKind kind) {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
@@ -183,12 +205,10 @@ fdds::DataWriter* Participant::writer(TopicKind kind) {
   applyLimits(qos.resource_limits(), kind);
   // A lost datagram is repaired after one heartbeat period; the default 3 s would stall a step.
   qos.reliable_writer_qos().times.heartbeatPeriod = seconds(0.05);
-  // Writers evaluate every reader's addressing filter, however many processes there are.
-  qos.writer_resource_limits().reader_filters_allocation =
-      eprosima::fastrtps::ResourceLimitedContainerConfig(0, 1024u, 8u);
+  qos.data_sharing().off();
   // The setup is large (the whole plan) and goes out in fragments.
   if (kind == TopicKind::kSetup) qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
-  fdds::DataWriter* w = publisher_->create_datawriter(topic(kind), qos);
+  fdds::DataWriter* w = publisher_->create_datawriter(topic, qos);
   if (!w) throw std::runtime_error(std::string("cannot create writer for ") + specOf(kind).name);
   return w;
 }
@@ -202,6 +222,7 @@ fdds::DataReaderQos readerQos(TopicKind kind) {
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = specOf(kind).depth;
   applyLimits(qos.resource_limits(), kind);
+  qos.data_sharing().off();
   return qos;
 }
 
@@ -215,18 +236,11 @@ fdds::DataReader* Participant::reader(TopicKind kind, Wakeup& wakeup) {
   return r;
 }
 
-fdds::DataReader* Participant::statesReaderFor(std::int32_t first, std::int32_t count,
-                                               Wakeup& wakeup) {
-  if (!filtered_) {
-    filtered_ = participant_->create_contentfilteredtopic(
-        "corca/states/addressed", topic(TopicKind::kStates), kAudienceExpression,
-        {std::to_string(first), std::to_string(count)}, kAudienceFilterClass);
-    if (!filtered_) throw std::runtime_error("cannot create the addressed states topic");
-  }
+fdds::DataReader* Participant::inboxReader(std::int32_t first, Wakeup& wakeup) {
   listeners_.push_back(std::make_unique<ReaderListener>(wakeup));
-  fdds::DataReader* r = subscriber_->create_datareader(filtered_, readerQos(TopicKind::kStates),
-                                                       listeners_.back().get());
-  if (!r) throw std::runtime_error("cannot create the addressed states reader");
+  fdds::DataReader* r = subscriber_->create_datareader(
+      inboxTopic(first), readerQos(TopicKind::kInbox), listeners_.back().get());
+  if (!r) throw std::runtime_error("cannot create the inbox reader");
   return r;
 }
 

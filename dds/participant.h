@@ -14,9 +14,9 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -47,7 +47,7 @@ class Wakeup {
   std::uint64_t count_ = 0;
 };
 
-enum class TopicKind { kSetup, kReady, kStates, kTick };
+enum class TopicKind { kSetup, kReady, kStates, kTick, kInbox };
 
 class Participant : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
@@ -59,10 +59,11 @@ class Participant : public eprosima::fastdds::dds::DomainParticipantListener {
   eprosima::fastdds::dds::DataWriter* writer(TopicKind kind);
   // A reader whose new data notifies `wakeup`.
   eprosima::fastdds::dds::DataReader* reader(TopicKind kind, Wakeup& wakeup);
-  // The states reader of a process hosting first .. first + count - 1: only bundles addressed to
-  // those agents arrive (dds/audience_filter.h).
-  eprosima::fastdds::dds::DataReader* statesReaderFor(std::int32_t first, std::int32_t count,
-                                                      Wakeup& wakeup);
+  // The inbox of the agent process whose first agent is `first` (topic "corca/inbox/<first>"):
+  // bundles addressed to its agents. One topic per process, so a bundle travels only to the
+  // processes that need it: no other reader is matched, nothing is sent to anyone else.
+  eprosima::fastdds::dds::DataWriter* inboxWriter(std::int32_t first);
+  eprosima::fastdds::dds::DataReader* inboxReader(std::int32_t first, Wakeup& wakeup);
 
   // Called from a Fast DDS thread when a remote participant is gone (lease expired or it left).
   void onPeerLost(std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&)> callback);
@@ -74,13 +75,17 @@ class Participant : public eprosima::fastdds::dds::DomainParticipantListener {
  private:
   class ReaderListener;
   eprosima::fastdds::dds::Topic* topic(TopicKind kind);
+  eprosima::fastdds::dds::Topic* inboxTopic(std::int32_t first);
+  eprosima::fastdds::dds::DataWriter* createWriter(eprosima::fastdds::dds::Topic* topic,
+                                                   TopicKind kind);
 
   BusOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::vector<eprosima::fastdds::dds::Topic*> topics_;
-  eprosima::fastdds::dds::ContentFilteredTopic* filtered_ = nullptr;
+  std::map<std::int32_t, eprosima::fastdds::dds::Topic*> inboxTopics_;
+  std::map<std::int32_t, eprosima::fastdds::dds::DataWriter*> inboxWriters_;
   std::vector<std::unique_ptr<ReaderListener>> listeners_;
   std::mutex peerMutex_;
   std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&)> peerLost_;

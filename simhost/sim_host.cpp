@@ -56,7 +56,6 @@ class SimHost {
     statesReader_ = participant_.reader(dds::TopicKind::kStates, wakeup_);
     tickWriter_ = participant_.writer(dds::TopicKind::kTick);
     readyWriter_ = participant_.writer(dds::TopicKind::kReady);
-    statesWriter_ = participant_.writer(dds::TopicKind::kStates);
     participant_.onPeerLost([this](const Prefix& prefix) {
       {
         std::lock_guard lock(lostMutex_);
@@ -87,6 +86,7 @@ class SimHost {
 
     std::optional<Abort> abort = collect(0);
     const auto start = Clock::now();
+    startupSeconds_ = std::chrono::duration<double>(start - processStart_).count();
     std::int64_t step = 0;
     while (!abort && !monitor_->finished() && !stop_) {
       if (options_.realtime) {
@@ -212,7 +212,9 @@ class SimHost {
     }
     audience.erase(p.first, p.count);
     b.audience(audience.words());
-    statesWriter_->write(&b);
+    for (const Process& q : processes_)
+      if (!q.lost && audience.intersects(q.first, q.count))
+        participant_.inboxWriter(q.first)->write(&b);
     return b;
   }
 
@@ -249,6 +251,7 @@ class SimHost {
         for (const auto& [first, bundle] : inbox_[step])
           if (AgentSet::fromWords(bundle.audience()).intersects(p.first, p.count)) ++due;
         tick.process_first().push_back(p.first);
+        tick.process_count().push_back(p.count);
         tick.bundles_due().push_back(due);
       }
       inbox_.erase(inbox_.begin(), inbox_.lower_bound(step));
@@ -288,6 +291,7 @@ class SimHost {
     result.set_wall_s(wall);
     result.set_step_ms_mean(step > 0 ? 1e3 * wall / static_cast<double>(step) : 0.0);
     result.set_processes(static_cast<std::int32_t>(processes_.size()));
+    result.set_startup_s(startupSeconds_);
     result.set_corridor_conflicts(corridorConflicts_);
     for (std::int32_t id : lost_) result.add_lost_agents(id);
     if (abort || reason == "arrived_except_lost") {
@@ -314,7 +318,6 @@ class SimHost {
   fdds::DataReader* statesReader_ = nullptr;
   fdds::DataWriter* tickWriter_ = nullptr;
   fdds::DataWriter* readyWriter_ = nullptr;
-  fdds::DataWriter* statesWriter_ = nullptr;
   dds::Fleet fleet_;
   std::size_t agents_ = 0;
   std::optional<RunMonitor> monitor_;
@@ -328,6 +331,8 @@ class SimHost {
   std::vector<Prefix> lostPrefixes_;
   std::vector<std::int32_t> lost_;
   std::int32_t corridorConflicts_ = 0;
+  Clock::time_point processStart_ = Clock::now();
+  double startupSeconds_ = 0.0;
 };
 
 }  // namespace

@@ -48,5 +48,6 @@ Command addBenchCommand(CLI::App& parent);
 Command addRenderCommand(CLI::App& parent);
 Command addInspectCommand(CLI::App& parent);
 Command addPlanCommand(CLI::App& parent);
+Command addLaunchCommand(CLI::App& parent);
 
 }  // namespace corca::cli

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<Command> commands = {
       addRunCommand(app),    addGenGapCommand(app),  addSweepCommand(app), addBenchCommand(app),
-      addRenderCommand(app), addInspectCommand(app), addPlanCommand(app)};
+      addRenderCommand(app), addInspectCommand(app), addPlanCommand(app), addLaunchCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

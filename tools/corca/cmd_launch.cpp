@@ -1,0 +1,277 @@
+// `corca launch`: a whole distributed run on this machine (docs/dds-runtime.md): the
+// coordinator, the sim host and the agent processes, each a real process on real Fast DDS,
+// isolated on their own domain. Prints the sim host's result; Ctrl-C stops every child.
+#include <google/protobuf/text_format.h>
+#include <google/protobuf/util/json_util.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "dds/bus_flags.h"
+#include "io/config_io.h"
+#include "io/map_files.h"
+#include "io/result_io.h"
+#include "tools/corca/command.h"
+#include "tools/corca/param_flags.h"
+#include "tools/corca/process_group.h"
+#include "tools/corca/run_instance.h"
+
+namespace corca::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::atomic<int> launchSignal{0};
+extern "C" void onLaunchSignal(int signal) {
+  launchSignal.store(signal);
+}
+
+struct LaunchFlags {
+  InstanceFlags instance;
+  ParamFlags params;
+  dds::ProcessFlags process;
+  std::string plan;
+  int agentsPerProcess = 1;
+  bool realtime = false;
+  bool tolerateLoss = false;
+  bool json = false;
+  std::string resultPath;
+  std::string logDir;
+};
+
+std::string readAll(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The last non-empty line a child wrote to stderr: its one-line error.
+std::string lastLine(const fs::path& path) {
+  std::istringstream in(readAll(path));
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+fs::path siblingProgram(const char* name) {
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  const fs::path program = self.parent_path() / name;
+  if (!fs::exists(program))
+    throw std::runtime_error(std::string("cannot find ") + name + " next to " + self.string());
+  return program;
+}
+
+void printSummary(const proto::RunResult& r, double peakRssMb, std::size_t agentProcesses) {
+  std::printf("%s on %s (%s), %d agents over DDS: %s after %d steps (%s)\n", r.algo().c_str(),
+              r.map().c_str(), r.scen().c_str(), r.agents(), r.success() ? "SOLVED" : "NOT SOLVED",
+              r.steps(), r.stop_reason().c_str());
+  if (!r.stop_detail().empty()) std::printf("  %s\n", r.stop_detail().c_str());
+  std::printf("  arrived %d/%d  flowtime %.1f s%s  makespan %.1f s\n", r.arrived(), r.agents(),
+              r.flowtime(), r.flowtime_partial() ? " (arrived agents only)" : "", r.makespan());
+  std::printf("  collisions: agent-agent %d, agent-obstacle %d; corridor conflicts %d\n",
+              r.collisions_agent(), r.collisions_obstacle(), r.corridor_conflicts());
+  std::printf(
+      "  %zu agent processes; first step %.2f s after launch; %.0f steps/s "
+      "(%.3f ms/step, %.3f ms CPU/step); agent peak RSS %.1f MB\n",
+      agentProcesses, r.startup_s(), r.step_ms_mean() > 0 ? 1e3 / r.step_ms_mean() : 0.0,
+      r.step_ms_mean(), r.steps() > 0 ? 1e3 * r.runtime_cpu_s() / r.steps() : 0.0, peakRssMb);
+}
+
+class Launch {
+ public:
+  explicit Launch(const LaunchFlags& flags) : flags_(flags) {}
+
+  int run() {
+    const Params params = flags_.params.resolve();
+    const Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
+    const auto agents = static_cast<int>(instance.scenario.agents.size());
+    makeLogDir();
+    const fs::path config = logs_ / "config.txtpb";
+    std::string configText;
+    google::protobuf::TextFormat::PrintToString(io::toProto(params), &configText);
+    io::writeTextFile(config.string(), configText);
+
+    const std::vector<std::string> bus = dds::processArgs(flags_.process);
+    const auto withBus = [&](std::vector<std::string> argv) {
+      argv.insert(argv.end(), bus.begin(), bus.end());
+      return argv;
+    };
+    std::vector<std::string> coordinator = {siblingProgram("corca-coordinator"),
+                                            "--map",
+                                            instance.mapPath,
+                                            "--scen",
+                                            instance.scenPath,
+                                            "--agents",
+                                            std::to_string(agents),
+                                            "--config",
+                                            config.string()};
+    if (!flags_.plan.empty()) coordinator.insert(coordinator.end(), {"--plan", flags_.plan});
+    std::vector<std::string> simhost = {siblingProgram("corca-simhost"), "--result",
+                                        (logs_ / "result.json").string()};
+    if (flags_.realtime) simhost.push_back("--realtime");
+    if (flags_.tolerateLoss) simhost.push_back("--tolerate-loss");
+
+    installSignals();
+    const auto start = Clock::now();
+    names_.push_back("corca-coordinator");
+    group_.start(withBus(coordinator), (logs_ / "coordinator.out").string(),
+                 (logs_ / "coordinator.log").string());
+    names_.push_back("corca-simhost");
+    const std::size_t simhostIndex = group_.start(
+        withBus(simhost), (logs_ / "simhost.out").string(), (logs_ / "simhost.log").string());
+    const std::string agentProgram = siblingProgram("corca-agent");
+    for (int first = 0; first < agents; first += flags_.agentsPerProcess) {
+      const int last = std::min(agents, first + flags_.agentsPerProcess) - 1;
+      const std::string block = first == last ? std::to_string(first)
+                                              : std::to_string(first) + "-" + std::to_string(last);
+      names_.push_back("corca-agent " + block);
+      std::vector<std::string> argv = {agentProgram};
+      if (first == last)
+        argv.insert(argv.end(), {"--id", block});
+      else
+        argv.insert(argv.end(), {"--ids", block});
+      group_.start(withBus(argv), (logs_ / ("agent-" + block + ".out")).string(),
+                   (logs_ / ("agent-" + block + ".log")).string());
+    }
+    const std::size_t agentProcesses = names_.size() - 2;
+
+    int failure = 0;
+    std::string failureText;
+    bool simhostDone = false;
+    long peakRssKb = 0;
+    double cpuSeconds = 0.0;  // sim host and agents: the load-independent cost of the run
+    while (group_.running() > 0) {
+      if (launchSignal != 0) {
+        for (const ChildExit& e : group_.stopAll(std::chrono::milliseconds(3000))) (void)e;
+        std::fprintf(stderr, "corca: launch interrupted; every process stopped\n");
+        cleanup();
+        return 130;
+      }
+      auto exit = group_.waitAny(std::chrono::milliseconds(50));
+      if (!exit) continue;
+      if (exit->index >= 2) peakRssKb = std::max(peakRssKb, exit->peakRssKb);
+      if (exit->index >= 1) cpuSeconds += exit->cpuSeconds;
+      if (exit->index == simhostIndex) simhostDone = true;
+      if (exit->exitCode != 0 && failure == 0) {
+        failure = exit->exitCode > 0 ? exit->exitCode : kExitRuntime;
+        const fs::path log = logs_ / logName(exit->index);
+        failureText =
+            names_[exit->index] + (exit->signal ? " died of signal " + std::to_string(exit->signal)
+                                                : " failed: " + lastLine(log));
+        // One failure ends the run: the others would only wait for it until their timeouts.
+        if (!simhostDone || exit->index != simhostIndex)
+          group_.stopAll(std::chrono::milliseconds(3000));
+      }
+    }
+    (void)start;
+    const fs::path resultFile = logs_ / "result.json";
+    if (!fs::exists(resultFile)) {
+      std::fprintf(stderr, "corca: error: %s\n",
+                   failureText.empty() ? "the sim host wrote no result" : failureText.c_str());
+      cleanup();
+      return failure == kExitInvalidInput || failure == kExitUsage ? failure : kExitRuntime;
+    }
+    proto::RunResult result;
+    if (!google::protobuf::util::JsonStringToMessage(readAll(resultFile), &result).ok()) {
+      std::fprintf(stderr, "corca: error: cannot read the sim host's result %s\n",
+                   resultFile.c_str());
+      cleanup();
+      return kExitRuntime;
+    }
+    result.set_agent_peak_rss_mb(static_cast<double>(peakRssKb) / 1024.0);
+    result.set_runtime_cpu_s(cpuSeconds);
+    const std::string line = io::toJson(result);
+    if (!flags_.resultPath.empty()) io::writeTextFile(flags_.resultPath, line + "\n");
+    if (flags_.json)
+      std::cout << line << std::endl;
+    else
+      printSummary(result, result.agent_peak_rss_mb(), agentProcesses);
+    if (!failureText.empty()) std::fprintf(stderr, "corca: error: %s\n", failureText.c_str());
+    cleanup();
+    return failure == 0 ? kExitOk : kExitRuntime;
+  }
+
+ private:
+  std::string logName(std::size_t index) const {
+    if (index == 0) return "coordinator.log";
+    if (index == 1) return "simhost.log";
+    return "agent-" + names_[index].substr(std::string("corca-agent ").size()) + ".log";
+  }
+
+  void makeLogDir() {
+    if (!flags_.logDir.empty()) {
+      logs_ = flags_.logDir;
+      fs::create_directories(logs_);
+      keepLogs_ = true;
+      return;
+    }
+    std::string pattern = (fs::temp_directory_path() / "corca-launch-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");
+    logs_ = pattern;
+  }
+
+  void installSignals() {
+    struct sigaction action {};
+    action.sa_handler = onLaunchSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+  }
+
+  void cleanup() {
+    if (!keepLogs_) {
+      std::error_code ignored;
+      fs::remove_all(logs_, ignored);
+    }
+  }
+
+  LaunchFlags flags_;
+  ProcessGroup group_;
+  std::vector<std::string> names_;
+  fs::path logs_;
+  bool keepLogs_ = false;
+};
+
+}  // namespace
+
+Command addLaunchCommand(CLI::App& parent) {
+  auto flags = std::make_shared<LaunchFlags>();
+  Command c;
+  c.app = parent.add_subcommand(
+      "launch", "Run one instance over DDS: coordinator, sim host and agent processes");
+  flags->instance.addTo(*c.app);
+  c.app
+      ->add_option("--agents-per-process", flags->agentsPerProcess,
+                   "Agents hosted by each agent process (1: one process per robot)")
+      ->check(kPositiveInteger);
+  c.app->add_option("--plan", flags->plan, "Hand out this `corca plan` file instead of planning")
+      ->check(CLI::ExistingFile);
+  c.app->add_flag("--realtime", flags->realtime, "Pace steps at dt of wall-clock time");
+  c.app->add_flag("--tolerate-loss", flags->tolerateLoss,
+                  "Keep going when an agent process vanishes (its agents become obstacles)");
+  c.app->add_flag("--json", flags->json, "Print the result as one JSON line");
+  c.app->add_option("--result", flags->resultPath, "Also write the result JSON to this file");
+  c.app->add_option("--logs", flags->logDir,
+                    "Keep every process's log in this directory (default: a temporary one, "
+                    "removed afterwards)");
+  flags->params.addTo(*c.app);
+  dds::addProcessFlags(*c.app, flags->process);
+  c.run = [flags] {
+    Launch launch(*flags);
+    return launch.run();
+  };
+  return c;
+}
+
+}  // namespace corca::cli

@@ -10,7 +10,11 @@ PACKAGES=(
   libcli11-dev libcairo2-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   python3 python3-matplotlib
+  chromium
 )
+# Node drives the browser test; a node from elsewhere (nodesource) already brings npm, and
+# Debian's npm package would conflict with it, so these are only asked for when node is absent.
+if ! command -v npm >/dev/null 2>&1; then PACKAGES+=(nodejs npm); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -22,6 +26,12 @@ if ((${#missing[@]})); then
   if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# puppeteer-core for the browser test (tests/browser), exactly as locked; it drives the system
+# chromium and downloads no browser of its own.
+if [ ! -d tests/browser/node_modules/puppeteer-core ]; then
+  (cd tests/browser && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
 BUILD_DIR=${CORCA_BUILD_DIR:-build}

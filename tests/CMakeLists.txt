@@ -25,3 +25,10 @@ if(CORCA_DDS_TESTS AND NOT CORCA_SANITIZE)
   target_link_libraries(corca_dds_tests PRIVATE corca_idl corca_core GTest::gtest_main)
   gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
 endif()
+
+# The replay viewer in a real headless browser: Debian's chromium driven by puppeteer-core
+# (tests/browser, installed by scripts/setup.sh). Fails, never skips, when either is missing.
+add_test(NAME browser.replay
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_replay_test.sh $<TARGET_FILE:corca>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(browser.replay PROPERTIES LABELS browser TIMEOUT 180)

@@ -95,6 +95,18 @@ void RunMonitor::countObstacleContacts(const std::vector<Vec2>& positions) {
   cellContacts_.swap(scratchKeys_);
 }
 
+std::vector<int> RunMonitor::agentsInContact() const {
+  std::vector<int> agents;
+  for (const std::uint64_t key : agentPairsInContact_) {
+    agents.push_back(static_cast<int>(key >> 32));
+    agents.push_back(static_cast<int>(key & 0xffffffffu));
+  }
+  for (const std::uint64_t key : cellContacts_) agents.push_back(static_cast<int>(key >> 32));
+  std::sort(agents.begin(), agents.end());
+  agents.erase(std::unique(agents.begin(), agents.end()), agents.end());
+  return agents;
+}
+
 void RunMonitor::observe(std::int64_t step, const std::vector<Vec2>& positions,
                          const std::vector<Vec2>& velocities) {
   lastStep_ = step;

@@ -42,6 +42,9 @@ class RunMonitor {
   std::int64_t agentCollisions() const { return agentCollisions_; }
   std::int64_t obstacleCollisions() const { return obstacleCollisions_; }
   const std::vector<bool>& atGoal() const { return atGoal_; }
+  // Agents touching another agent or a wall after the last observed step, ascending: for run
+  // records, so a replay can mark the contacts that the collision counts are made of.
+  std::vector<int> agentsInContact() const;
 
  private:
   void countAgentContacts(const std::vector<Vec2>& positions);

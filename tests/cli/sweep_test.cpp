@@ -93,6 +93,9 @@ TEST_F(SweepTest, TinySweepWritesOneLinePerRunAndResumes) {
     EXPECT_NE(line.find("\"sweep_status\":\"ok\""), std::string::npos) << line;
     EXPECT_NE(line.find("\"version\":\""), std::string::npos) << line;
     EXPECT_NE(line.find("\"map_path\":\"data/maps/random-64-64-10.map\""), std::string::npos);
+    // Step times that do not depend on how many runs shared the machine, and how many did.
+    EXPECT_NE(line.find("\"step_cpu_ms_mean\":"), std::string::npos) << line;
+    EXPECT_NE(line.find("\"sweep_jobs\":"), std::string::npos) << line;
   }
   for (int agents : {5, 10}) {
     for (int instance : {1, 2}) {

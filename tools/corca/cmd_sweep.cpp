@@ -207,8 +207,8 @@ class JsonFields {
   std::string body_;
 };
 
-std::string resultLine(const PlannedRun& run, const std::string& runtime, const SubprocessResult& r,
-                       Outcome& outcome) {
+std::string resultLine(const PlannedRun& run, const std::string& runtime, int jobs,
+                       const SubprocessResult& r, Outcome& outcome) {
   std::optional<proto::RunResult> parsed = r.started ? childResult(r.out) : std::nullopt;
   std::string sweepError;
   if (!r.started) {
@@ -249,6 +249,8 @@ std::string resultLine(const PlannedRun& run, const std::string& runtime, const 
   extra.add("map_path", run.mapPath);
   extra.add("scen_path", run.scenPath);
   extra.add("sweep_status", std::string(outcomeName(outcome)));
+  // Wall-clock timings of runs that shared the machine are not step times; this says how many did.
+  extra.add("sweep_jobs", static_cast<double>(jobs));
   if (outcome != Outcome::kOk) {
     if (r.started && r.signal == 0) {
       extra.add("exit_code", static_cast<double>(r.exitCode));
@@ -362,6 +364,8 @@ std::string selfPath() {
   return error ? std::string("corca") : path.string();
 }
 
+// The one place that says how a run is carried out. Only in-process runs exist so far; the DDS
+// runtime (`--runtime dds`, refused by applySetting until then) dispatches on spec.runtime here.
 std::vector<std::string> childArgv(const std::string& self, const PlannedRun& run,
                                    const SweepSpec& spec,
                                    const std::vector<std::string>& passthrough) {
@@ -449,7 +453,7 @@ int runSweep(const SweepFlags& flags) {
       Outcome outcome;
       std::string line;
       try {
-        line = resultLine(run, spec.runtime, result, outcome) + "\n";
+        line = resultLine(run, spec.runtime, jobs, result, outcome) + "\n";
       } catch (const std::exception& e) {
         const std::lock_guard lock(mutex);
         if (firstError.empty()) firstError = e.what();

@@ -48,5 +48,7 @@ Command addBenchCommand(CLI::App& parent);
 Command addRenderCommand(CLI::App& parent);
 Command addInspectCommand(CLI::App& parent);
 Command addPlanCommand(CLI::App& parent);
+Command addReplayCommand(CLI::App& parent);
+Command addReportCommand(CLI::App& parent);
 
 }  // namespace corca::cli

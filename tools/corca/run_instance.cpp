@@ -1,7 +1,10 @@
 #include "tools/corca/run_instance.h"
 
+#include <time.h>
+
 #include <chrono>
 #include <optional>
+#include <set>
 
 #include "common/engine/simulation.h"
 #include "common/map/input_error.h"
@@ -22,7 +25,15 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-proto::RecordHeader recordHeader(const Instance& instance, const Params& params, int every) {
+// CPU time of the calling thread: what a step cost, whatever else shares the core.
+double threadCpuSeconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+proto::RecordHeader recordHeader(const Instance& instance, const Params& params, int every,
+                                 const StaticWorld& world, const FleetPlan& plan) {
   proto::RecordHeader h;
   h.set_version(CORCA_VERSION);
   h.set_map(baseName(instance.mapPath));
@@ -44,15 +55,38 @@ proto::RecordHeader recordHeader(const Instance& instance, const Params& params,
   h.set_agents(static_cast<std::int32_t>(instance.scenario.agents.size()));
   h.set_algo(algorithmName(params.algorithm));
   h.set_every(every);
+  // What the replay viewer draws on demand: plans and corridors are fixed for the run, so they
+  // go in the header once rather than in frames.
+  const Grid& grid = instance.grid;
+  for (const AgentPlan& agent : plan.agents) {
+    proto::AgentRoute* route = h.add_routes();
+    for (const Cell& c : agent.guidance) route->add_guidance(grid.index(c));
+    for (const Vec2& w : agent.waypoints) {
+      route->add_waypoints(static_cast<float>(w.x()));
+      route->add_waypoints(static_cast<float>(w.y()));
+    }
+  }
+  for (const Corridor& corridor : world.corridors.corridors()) {
+    proto::CellList* cells = h.add_corridors();
+    for (const Cell& c : corridor.cells) cells->add_cells(grid.index(c));
+  }
   return h;
 }
 
 // Encodes frames with waypoints and tokens only for the agents whose values changed.
 class FrameEncoder {
  public:
+  // Called after every step, recorded or not, so that a contact between two recorded frames
+  // still shows in the next one.
+  void noteContacts(const Simulation& sim) {
+    for (const int i : sim.monitor().agentsInContact()) contacts_.insert(i);
+  }
+
   proto::RecordFrame encode(const Simulation& sim) {
     proto::RecordFrame f;
     f.set_step(sim.steps());
+    for (const int i : contacts_) f.add_contacts(i);
+    contacts_.clear();
     std::string modes;
     std::string tokenStatus;
     std::string tokenDirection;
@@ -97,6 +131,7 @@ class FrameEncoder {
   };
   std::vector<Snapshot> last_;
   bool first_ = true;
+  std::set<int> contacts_;
 };
 
 }  // namespace
@@ -149,18 +184,23 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
   std::optional<io::RecordWriter> record;
   FrameEncoder encoder;
   if (!options.recordPath.empty()) {
-    record.emplace(options.recordPath, recordHeader(instance, params, options.recordEvery));
+    record.emplace(options.recordPath,
+                   recordHeader(instance, params, options.recordEvery, *world, plan));
     record->write(encoder.encode(sim));
   }
 
   double wall = 0.0;
+  double cpu = 0.0;
   double stepMax = 0.0;
   while (!sim.finished()) {
     const auto stepStart = Clock::now();
+    const double cpuStart = threadCpuSeconds();
     sim.step();
+    cpu += threadCpuSeconds() - cpuStart;
     const double seconds = secondsSince(stepStart);
     wall += seconds;
     stepMax = std::max(stepMax, seconds);
+    if (record) encoder.noteContacts(sim);
     if (record && (sim.steps() % options.recordEvery == 0 || sim.finished()))
       record->write(encoder.encode(sim));
   }
@@ -175,6 +215,7 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
   result.set_wall_s(wall);
   result.set_step_ms_mean(sim.steps() > 0 ? 1e3 * wall / static_cast<double>(sim.steps()) : 0.0);
   result.set_step_ms_max(1e3 * stepMax);
+  result.set_step_cpu_ms_mean(sim.steps() > 0 ? 1e3 * cpu / static_cast<double>(sim.steps()) : 0.0);
   return result;
 }
 

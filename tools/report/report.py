@@ -1,0 +1,316 @@
+#!/usr/bin/env python3
+"""The paper's figures and tables from `corca sweep` result lines (run through `corca report`).
+
+Writes to --out-dir:
+  figure.{svg,png}    one column per map; rows: success rate, flowtime over solved runs, flowtime
+                      over the instances every algorithm of the figure solved, runtime, average
+                      step time; each against the number of agents, one line per algorithm
+  ablation.{svg,png}  success rate of the ablation algorithms per map
+  summary.md          the numbers behind both, and the mean MAPF calls per instance where the
+                      results carry `mapf_calls` (the -MAPF variants)
+
+Like the paper, flowtime, runtime and step time leave failed runs out. A line whose sweep_status
+is not "ok" (timeout, crash, error) counts as a failed run. Algorithms are picked up from the
+files; unknown ones are appended after the known ones.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+from collections import defaultdict
+
+# Exit codes of the corca command line (tools/corca/command.h).
+EXIT_USAGE, EXIT_INPUT, EXIT_RUNTIME = 2, 3, 4
+
+MAIN_ALGOS = ["orca", "orca-mapf", "corca", "corca-mapf"]
+ABLATION_ALGOS = ["orca", "lns-orca", "corca-nodrift", "corca"]
+KNOWN_ALGOS = ["orca", "orca-mapf", "lns-orca", "corca-nodrift", "corca", "corca-mapf"]
+LABELS = {"orca": "ORCA*", "orca-mapf": "ORCA*-MAPF", "corca": "C-ORCA*",
+          "corca-mapf": "C-ORCA*-MAPF", "lns-orca": "LNS-ORCA*", "corca-nodrift": "C-ORCA*-NoDrift"}
+# The paper's maps first, in its column order; any other map after them.
+MAP_ORDER = ["gap-64-64.map", "random-64-64-10.map", "room-32-32-4.map",
+             "warehouse-20-40-10-2-1.map"]
+MAP_TITLES = {"gap-64-64.map": "Gap", "random-64-64-10.map": "Random",
+              "room-32-32-4.map": "Room", "warehouse-20-40-10-2-1.map": "Warehouse"}
+
+
+def fail(code, message):
+    print(f"corca report: error: {message}", file=sys.stderr)
+    sys.exit(code)
+
+
+def load(paths):
+    """Result lines keyed by run identity; a later line for the same run replaces an earlier."""
+    runs = {}
+    for path in paths:
+        try:
+            with open(path, encoding="utf-8") as f:
+                lines = f.readlines()
+        except (OSError, UnicodeDecodeError) as e:
+            fail(EXIT_INPUT, f"{path}: cannot read ({e})")
+        for number, line in enumerate(lines, 1):
+            line = line.strip()
+            if not line:
+                continue
+            try:
+                r = json.loads(line)
+                key = (r["map"], r["scen"], int(r["agents"]), r["algo"])
+            except (json.JSONDecodeError, KeyError, TypeError, ValueError) as e:
+                print(f"corca report: {path}:{number}: line skipped, not a sweep result ({e})",
+                      file=sys.stderr)
+                continue
+            runs[key] = r
+    return list(runs.values())
+
+
+def solved(r):
+    return r.get("sweep_status", "ok") == "ok" and bool(r.get("success"))
+
+
+def instance_of(r):
+    return r.get("instance", r["scen"])
+
+
+def order(present, preferred):
+    return [a for a in preferred if a in present] + sorted(present - set(preferred))
+
+
+def mean(values):
+    values = [v for v in values if v is not None]
+    return sum(values) / len(values) if values else None
+
+
+class Table:
+    """(map, agents, algo) -> {instance: result line}."""
+
+    def __init__(self, runs):
+        self.cells = defaultdict(dict)
+        for r in runs:
+            self.cells[(r["map"], int(r["agents"]), r["algo"])][instance_of(r)] = r
+        self.maps = order({k[0] for k in self.cells}, MAP_ORDER)
+
+    def counts(self, m, algos):
+        return sorted({k[1] for k in self.cells if k[0] == m and k[2] in algos})
+
+    def runs(self, m, n, a):
+        return self.cells.get((m, n, a), {})
+
+    def success_rate(self, m, n, a):
+        inst = self.runs(m, n, a)
+        return sum(solved(r) for r in inst.values()) / len(inst) if inst else None
+
+    def over_solved(self, m, n, a, field, instances=None):
+        inst = self.runs(m, n, a)
+        return mean(r.get(field) for i, r in inst.items()
+                    if solved(r) and (instances is None or i in instances))
+
+    def co_solved(self, m, n, algos):
+        """Instances every one of algos ran and solved at (m, n)."""
+        sets = []
+        for a in algos:
+            inst = self.runs(m, n, a)
+            if not inst:
+                continue  # an algorithm not run here does not empty the comparison
+            sets.append({i for i, r in inst.items() if solved(r)})
+        return set.intersection(*sets) if sets else set()
+
+
+def step_field(runs):
+    # A per-run CPU time does not depend on how many runs shared the machine; wall-clock step
+    # times do, unless the sweep ran --jobs 1. Prefer the former where every line has it.
+    return "step_cpu_ms_mean" if runs and all("step_cpu_ms_mean" in r for r in runs) \
+        else "step_ms_mean"
+
+
+def plot_figure(plt, table, algos, rows, path_stem, formats, title):
+    maps = table.maps
+    fig, axes = plt.subplots(len(rows), len(maps), figsize=(3.6 * len(maps), 2.5 * len(rows) + 0.6),
+                             squeeze=False, sharex="col")
+    for col, m in enumerate(maps):
+        for row, (ylabel, value) in enumerate(rows):
+            ax = axes[row][col]
+            for a in algos:
+                counts = table.counts(m, [a])
+                points = [(n, value(m, n, a)) for n in counts]
+                points = [(n, v) for n, v in points if v is not None]
+                if points:
+                    ax.plot([p[0] for p in points], [p[1] for p in points], marker="o",
+                            markersize=3, linewidth=1.4, label=LABELS.get(a, a))
+            if row == 0:
+                ax.set_title(MAP_TITLES.get(m, m))
+            if col == 0:
+                ax.set_ylabel(ylabel)
+            if row == len(rows) - 1:
+                ax.set_xlabel("agents")
+            ax.grid(True, alpha=0.3)
+    handles, labels = [], []
+    for ax in axes.flat:
+        for h, l in zip(*ax.get_legend_handles_labels()):
+            if l not in labels:
+                handles.append(h)
+                labels.append(l)
+    fig.legend(handles, labels, loc="upper center", ncol=max(1, len(labels)), frameon=False,
+               title=title, title_fontsize=9)
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.7 / fig.get_figheight()))
+    written = []
+    for fmt in formats:
+        out = f"{path_stem}.{fmt}"
+        # No date in the file: the same results give the same bytes.
+        fig.savefig(out, dpi=110, metadata={"Date": None} if fmt == "svg" else None)
+        written.append(out)
+    plt.close(fig)
+    return written
+
+
+def fmt(v, digits=0):
+    if v is None:
+        return "-"
+    return f"{v:.{digits}f}"
+
+
+def summary(table, algos, ablation, step_key, runs):
+    out = ["# corca report", ""]
+    versions = sorted({r.get("version", "?") for r in runs})
+    out.append(f"{len(runs)} runs; corca versions {', '.join(versions)}; step time from "
+               f"`{step_key}`. Flowtime (s), runtime (s) and step time (ms) are means over solved "
+               "runs; *co-solved* is the number of instances every algorithm of the figure "
+               "solved, and `flowtime co` the mean over those.")
+    for m in table.maps:
+        counts = table.counts(m, algos)
+        if not counts:
+            continue
+        out += ["", f"## {m}", ""]
+        header = ["agents"] + [f"{a} solved" for a in algos] + ["co-solved"] \
+            + [f"{a} flowtime" for a in algos] + [f"{a} flowtime co" for a in algos] \
+            + [f"{a} runtime" for a in algos] + [f"{a} step ms" for a in algos]
+        out.append("| " + " | ".join(header) + " |")
+        out.append("|" + "---|" * len(header))
+        for n in counts:
+            both = table.co_solved(m, n, algos)
+            cells = [str(n)]
+            for a in algos:
+                inst = table.runs(m, n, a)
+                cells.append(f"{sum(solved(r) for r in inst.values())}/{len(inst)}"
+                             if inst else "-")
+            cells.append(str(len(both)))
+            cells += [fmt(table.over_solved(m, n, a, "flowtime")) for a in algos]
+            cells += [fmt(table.over_solved(m, n, a, "flowtime", both)) if both else "-"
+                      for a in algos]
+            cells += [fmt(table.over_solved(m, n, a, "wall_s"), 2) for a in algos]
+            cells += [fmt(table.over_solved(m, n, a, step_key), 3) for a in algos]
+            out.append("| " + " | ".join(cells) + " |")
+
+    if len(ablation) >= 2:
+        out += ["", "## Ablation: instances solved", ""]
+        header = ["map", "agents"] + ablation
+        out.append("| " + " | ".join(header) + " |")
+        out.append("|" + "---|" * len(header))
+        for m in table.maps:
+            # Counts where every ablation algorithm ran; the full sweep's others add nothing here.
+            every = [n for n in table.counts(m, ablation)
+                     if all(table.runs(m, n, a) for a in ablation)]
+            for n in every or table.counts(m, ablation):
+                cells = [m, str(n)]
+                for a in ablation:
+                    inst = table.runs(m, n, a)
+                    cells.append(f"{sum(solved(r) for r in inst.values())}/{len(inst)}"
+                                 if inst else "-")
+                out.append("| " + " | ".join(cells) + " |")
+
+    mapf = order({r["algo"] for r in runs if "mapf_calls" in r}, KNOWN_ALGOS)
+    out += ["", "## Mean MAPF calls per instance", ""]
+    if not mapf:
+        out.append("No result line carries `mapf_calls` (the -MAPF variants `orca-mapf`, "
+                   "`corca-mapf` were not run).")
+    else:
+        header = ["agents"] + [f"{MAP_TITLES.get(m, m)} {a}" for m in table.maps for a in mapf]
+        out.append("| " + " | ".join(header) + " |")
+        out.append("|" + "---|" * len(header))
+        for n in sorted({k[1] for k in table.cells if k[2] in mapf}):
+            cells = [str(n)]
+            for m in table.maps:
+                for a in mapf:
+                    inst = table.runs(m, n, a)
+                    cells.append(fmt(mean(r.get("mapf_calls", 0) for r in inst.values()), 2)
+                                 if inst else "-")
+            out.append("| " + " | ".join(cells) + " |")
+        failed = [r for r in runs if r.get("mapf_failed")]
+        solve = mean(r.get("mapf_solve_ms") for r in runs if "mapf_solve_ms" in r)
+        out += ["", f"Runs with a failed MAPF call: {len(failed)}; mean MAPF solve time per run "
+                    f"{fmt(solve, 1)} ms."]
+    return "\n".join(out) + "\n"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results", nargs="+", help="corca sweep result files (JSON lines)")
+    parser.add_argument("--out-dir", required=True)
+    parser.add_argument("--formats", default="svg,png")
+    parser.add_argument("--algos", help="main figure, comma-separated (default: all present)")
+    parser.add_argument("--ablation-algos",
+                        help="ablation figure (default: " + ",".join(ABLATION_ALGOS) + ")")
+    args = parser.parse_args()
+    formats = [f for f in args.formats.split(",") if f]
+    for f in formats:
+        if f not in ("svg", "png"):
+            fail(EXIT_USAGE, f"--formats: unknown format '{f}' (svg, png)")
+
+    runs = load(args.results)
+    if not runs:
+        fail(EXIT_INPUT, f"no result lines in {', '.join(args.results)}")
+    present = {r["algo"] for r in runs}
+    for flag, value in (("--algos", args.algos), ("--ablation-algos", args.ablation_algos)):
+        for a in (value or "").split(","):
+            if a and a not in present:
+                fail(EXIT_USAGE, f"{flag}: no results for algorithm '{a}' "
+                                 f"(present: {', '.join(sorted(present))})")
+    ablation_only = {"lns-orca", "corca-nodrift"}
+    algos = args.algos.split(",") if args.algos else \
+        order(present - ablation_only, KNOWN_ALGOS) or order(present, KNOWN_ALGOS)
+    ablation = args.ablation_algos.split(",") if args.ablation_algos else \
+        [a for a in ABLATION_ALGOS if a in present]
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        fail(EXIT_RUNTIME, f"matplotlib is not installed for {sys.executable} "
+                           "(Debian: apt-get install python3-matplotlib; or set CORCA_PYTHON)")
+    matplotlib.rcParams["svg.hashsalt"] = "corca"
+    os.makedirs(args.out_dir, exist_ok=True)
+
+    table = Table(runs)
+    step_key = step_field(runs)
+    rows = [
+        ("success rate", table.success_rate),
+        ("flowtime (x10^3 s)",
+         lambda m, n, a: (lambda v: v / 1e3 if v is not None else None)(
+             table.over_solved(m, n, a, "flowtime"))),
+        ("flowtime, co-solved (x10^3 s)",
+         lambda m, n, a: (lambda both: (lambda v: v / 1e3 if v is not None else None)(
+             table.over_solved(m, n, a, "flowtime", both)) if both else None)(
+             table.co_solved(m, n, algos))),
+        ("runtime (s)", lambda m, n, a: table.over_solved(m, n, a, "wall_s")),
+        ("step time (ms)", lambda m, n, a: table.over_solved(m, n, a, step_key)),
+    ]
+    written = plot_figure(plt, table, algos, rows, os.path.join(args.out_dir, "figure"), formats,
+                          "failed runs excluded from flowtime, runtime and step time")
+    if len(ablation) >= 2:
+        written += plot_figure(plt, table, ablation, [("success rate", table.success_rate)],
+                               os.path.join(args.out_dir, "ablation"), formats,
+                               "ablation: success rate")
+    md = os.path.join(args.out_dir, "summary.md")
+    with open(md, "w", encoding="utf-8") as f:
+        f.write(summary(table, algos, ablation, step_key, runs))
+    written.append(md)
+    for w in written:
+        print(f"wrote {w}")
+
+
+if __name__ == "__main__":
+    try:
+        main()
+    except OSError as e:
+        fail(EXIT_RUNTIME, str(e))

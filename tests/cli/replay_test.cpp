@@ -95,9 +95,14 @@ TEST_F(ReplayTest, BadOutputAndFrameAreUsageErrors) {
   EXPECT_NE(r.text.find("x.txt"), std::string::npos) << r.text;
   r = run("replay " + rec_ + " --frame 5 -o " + (dir_ / "x.html").string());
   EXPECT_EQ(r.code, 2) << r.text;
+  r = run("replay " + rec_ + " --frame -3 -o " + (dir_ / "x.png").string());
+  EXPECT_EQ(r.code, 2) << r.text;
+  // Past the end: names the record and says where it ends.
   r = run("replay " + rec_ + " --frame 99999 -o " + (dir_ / "x.png").string());
   EXPECT_EQ(r.code, 3) << r.text;
   EXPECT_NE(r.text.find("gap.rec"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find("last step 600"), std::string::npos) << r.text;
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
 }
 
 TEST_F(ReplayTest, TruncatedRecordIsAnInputErrorNamingIt) {

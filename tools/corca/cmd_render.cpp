@@ -16,7 +16,8 @@ Command addRenderCommand(CLI::App& parent) {
       ->required()
       ->check(CLI::ExistingFile);
   c.app->add_option("-o,--output", *out, "Output picture (.png or .svg)")->required();
-  c.app->add_option("--frame", options->frame, "Step to draw (default: the last)");
+  c.app->add_option("--frame", options->frame, "Step to draw (default: the last)")
+      ->check(CLI::NonNegativeNumber);
   c.app->add_flag("!--no-trails", options->trails, "Do not draw trajectories");
   c.run = [record, out, options] {
     renderRecord(*record, *out, *options);

@@ -48,7 +48,8 @@ Command addReplayCommand(CLI::App& parent) {
       ->check(CLI::ExistingFile);
   c.app->add_option("-o,--output", *out, "run.html (the player), or frame.png / frame.svg")
       ->required();
-  c.app->add_option("--frame", *frame, "With a .png or .svg output: the step to draw (the last)");
+  c.app->add_option("--frame", *frame, "With a .png or .svg output: the step to draw (the last)")
+      ->check(CLI::NonNegativeNumber);
   c.app
       ->add_option("--max-frames", budget->maxFrames,
                    "Page: keep at most this many frames (0: as many as fit about 15 MB)")

@@ -76,7 +76,9 @@ void renderRecord(const std::string& recordPath, const std::string& outPath,
   std::vector<std::vector<float>> trails;
   proto::RecordFrame shown;
   bool haveFrame = false;
+  std::int64_t lastStep = -1;
   const proto::RecordHeader header = io::readRecord(recordPath, [&](const proto::RecordFrame& f) {
+    lastStep = f.step();
     if (options.frame >= 0 && f.step() > options.frame) return;
     if (trails.empty()) trails.resize(static_cast<std::size_t>(f.positions_size() / 2));
     for (std::size_t i = 0; i < trails.size(); ++i) {
@@ -88,6 +90,11 @@ void renderRecord(const std::string& recordPath, const std::string& outPath,
   });
   if (!haveFrame)
     throw InputError(recordPath, 0, "no frame at or before step " + std::to_string(options.frame));
+  // Past the end is a mistake, not a request for the last frame: say where the record ends.
+  if (options.frame > lastStep)
+    throw InputError(recordPath, 0,
+                     "step " + std::to_string(options.frame) + " is past the record's last step " +
+                         std::to_string(lastStep));
 
   const double cell = header.cell_size();
   const int w = header.map_width();

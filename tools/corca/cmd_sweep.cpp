@@ -208,7 +208,7 @@ class JsonFields {
 };
 
 std::string resultLine(const PlannedRun& run, const std::string& runtime, int jobs,
-                       const SubprocessResult& r, Outcome& outcome) {
+                       const SubprocessResult& r, Outcome& outcome, bool& solved) {
   std::optional<proto::RunResult> parsed = r.started ? childResult(r.out) : std::nullopt;
   std::string sweepError;
   if (!r.started) {
@@ -226,6 +226,7 @@ std::string resultLine(const PlannedRun& run, const std::string& runtime, int jo
   } else {
     outcome = Outcome::kOk;
   }
+  solved = outcome == Outcome::kOk && parsed->success();
   JsonFields extra;
   std::string base = "{}";
   if (parsed) {
@@ -285,9 +286,11 @@ class Progress {
  public:
   Progress(std::size_t total, int jobs) : total_(total), jobs_(jobs), tty_(::isatty(2) == 1) {}
 
-  void record(Outcome outcome, double seconds) {
+  // `solved`: the run ended with every agent at its goal (an ok run may still be unsolved).
+  void record(Outcome outcome, bool solved, double seconds) {
     ++done_;
     seconds_ += seconds;
+    if (outcome == Outcome::kOk && !solved) ++unsolved_;
     switch (outcome) {
       case Outcome::kOk:
         ++ok_;
@@ -313,9 +316,9 @@ class Progress {
   void finish(std::size_t skipped) {
     if (tty_ && done_ > 0) std::fputc('\n', stderr);
     std::fprintf(stderr,
-                 "corca sweep: done %zu, skipped %zu (already present), ok %zu, timeouts %zu, "
-                 "crashes %zu, errors %zu\n",
-                 done_, skipped, ok_, timeouts_, crashes_, errors_);
+                 "corca sweep: done %zu, skipped %zu (already present), ok %zu (of which unsolved "
+                 "%zu), timeouts %zu, crashes %zu, errors %zu\n",
+                 done_, skipped, ok_, unsolved_, timeouts_, crashes_, errors_);
   }
 
  private:
@@ -327,7 +330,7 @@ class Progress {
       s = "[" + std::string(filled, '#') + std::string(kWidth - filled, '.') + "] ";
     }
     s += std::to_string(done_) + "/" + std::to_string(total_) + " runs, " +
-         std::to_string(done_ - ok_) + " failed";
+         std::to_string(done_ - ok_) + " failed, " + std::to_string(unsolved_) + " unsolved";
     const std::size_t left = total_ - done_;
     if (left > 0 && done_ > 0) {
       // Runs go jobs at a time, so the remaining ones take their mean duration per batch.
@@ -342,7 +345,7 @@ class Progress {
   std::size_t total_;
   int jobs_;
   bool tty_;
-  std::size_t done_ = 0, ok_ = 0, timeouts_ = 0, crashes_ = 0, errors_ = 0;
+  std::size_t done_ = 0, ok_ = 0, timeouts_ = 0, crashes_ = 0, errors_ = 0, unsolved_ = 0;
   double seconds_ = 0.0;
 };
 
@@ -451,9 +454,10 @@ int runSweep(const SweepFlags& flags) {
       // An interrupted run is not a result; leaving it out lets the resumed sweep redo it.
       if (result.cancelled) return;
       Outcome outcome;
+      bool solved = false;
       std::string line;
       try {
-        line = resultLine(run, spec.runtime, jobs, result, outcome) + "\n";
+        line = resultLine(run, spec.runtime, jobs, result, outcome, solved) + "\n";
       } catch (const std::exception& e) {
         const std::lock_guard lock(mutex);
         if (firstError.empty()) firstError = e.what();
@@ -467,7 +471,7 @@ int runSweep(const SweepFlags& flags) {
         gCancelSignal = SIGTERM;
         return;
       }
-      progress.record(outcome, result.seconds);
+      progress.record(outcome, solved, result.seconds);
     }
   };
   std::vector<std::thread> threads;

@@ -83,7 +83,8 @@ TEST_F(ReportTest, MapfFieldsMakeTheMapfCallsTable) {
   ASSERT_EQ(r.code, 0) << r.text;
   EXPECT_NE(r.text.find("mapf.jsonl:5"), std::string::npos) << r.text;  // the bad line, named
   const std::string md = slurp(out / "summary.md");
-  EXPECT_NE(md.find("| 10 | 3.00 | 0.50 |"), std::string::npos) << md;
+  // Ours, with the paper's value for Gap at 10 agents beside it.
+  EXPECT_NE(md.find("| 10 | 3.00 (0.06) | 0.50 (0.0) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 10 | 1/2 | 2/2 | 1 |"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(out / "figure.svg"));
   EXPECT_FALSE(fs::exists(out / "figure.png"));

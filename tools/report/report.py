@@ -35,6 +35,44 @@ MAP_TITLES = {"gap-64-64.map": "Gap", "random-64-64-10.map": "Random",
               "room-32-32-4.map": "Room", "warehouse-20-40-10-2-1.map": "Warehouse"}
 
 
+# The paper's Table "Average number of MAPF calls per instance": agents -> map -> (ORCA*-MAPF,
+# C-ORCA*-MAPF); None where the paper has "-". Shown next to ours when ours exist.
+PAPER_MAPF_CALLS = {
+    10: {"gap": (0.06, 0.0), "random": (0.12, 0.0), "room": (1.85, 0.19), "warehouse": (0.2, 0.0)},
+    15: {"gap": (1.16, 0.0), "random": (0.33, 0.1), "room": (3.18, 0.51), "warehouse": (0.42, 0.04)},
+    35: {"gap": (16.74, 0.02), "random": (6.51, 0.38), "room": (51.79, 9.93),
+         "warehouse": (54.31, 0.48)},
+    55: {"gap": (65.75, 0.06), "random": (24.02, 1.11), "room": (73.72, 5.35),
+         "warehouse": (216.44, 0.91)},
+    75: {"gap": (5.67, 0.1), "random": (63.76, 2.05), "room": (629.17, 15.84),
+         "warehouse": (1309.38, 2.94)},
+    95: {"gap": (None, 0.19), "random": (115.42, 2.56), "room": (448.75, 17.48),
+         "warehouse": (2191.83, 2.5)},
+    115: {"gap": (None, 0.16), "random": (190.53, 3.4), "room": (544.2, 22.75),
+          "warehouse": (None, 3.33)},
+    135: {"gap": (None, 0.28), "random": (278.72, 3.63), "room": (None, 10.53),
+          "warehouse": (1201.4, 73.42)},
+    155: {"gap": (None, 0.31), "random": (461.27, 5.22), "room": (None, 17.2),
+          "warehouse": (923.2, 53.03)},
+    175: {"gap": (None, 0.2), "random": (482.93, 8.36), "room": (None, 28.5),
+          "warehouse": (None, 40.81)},
+    195: {"gap": (None, 0.39), "random": (566.65, 5.03), "room": (None, None),
+          "warehouse": (None, 126.53)},
+    200: {"gap": (None, 0.22), "random": (651.45, 4.49), "room": (None, None),
+          "warehouse": (1513.0, 364.55)},
+}
+PAPER_MAP_KEYS = {"gap-64-64.map": "gap", "random-64-64-10.map": "random",
+                  "room-32-32-4.map": "room", "warehouse-20-40-10-2-1.map": "warehouse"}
+
+
+def paper_mapf_calls(m, n, algo):
+    """The paper's mean MAPF calls for (map, agents, algo), or None."""
+    row = PAPER_MAPF_CALLS.get(n, {}).get(PAPER_MAP_KEYS.get(m))
+    if row is None or algo not in ("orca-mapf", "corca-mapf"):
+        return None
+    return row[0 if algo == "orca-mapf" else 1]
+
+
 def fail(code, message):
     print(f"corca report: error: {message}", file=sys.stderr)
     sys.exit(code)
@@ -172,10 +210,13 @@ def fmt(v, digits=0):
 def summary(table, algos, ablation, step_key, runs):
     out = ["# corca report", ""]
     versions = sorted({r.get("version", "?") for r in runs})
+    jobs = sorted({int(r["sweep_jobs"]) for r in runs if "sweep_jobs" in r})
+    jobs_note = (f"sweeps ran with --jobs {', '.join(map(str, jobs))}" if jobs
+                 else "the lines do not say with how many --jobs their sweeps ran")
     out.append(f"{len(runs)} runs; corca versions {', '.join(versions)}; step time from "
-               f"`{step_key}`. Flowtime (s), runtime (s) and step time (ms) are means over solved "
-               "runs; *co-solved* is the number of instances every algorithm of the figure "
-               "solved, and `flowtime co` the mean over those.")
+               f"`{step_key}`; {jobs_note}. Flowtime (s), runtime (s) and step time (ms) are "
+               "means over solved runs; *co-solved* is the number of instances every algorithm "
+               "of the figure solved, and `flowtime co` the mean over those.")
     for m in table.maps:
         counts = table.counts(m, algos)
         if not counts:
@@ -224,6 +265,9 @@ def summary(table, algos, ablation, step_key, runs):
         out.append("No result line carries `mapf_calls` (the -MAPF variants `orca-mapf`, "
                    "`corca-mapf` were not run).")
     else:
+        out.append("Ours, and in parentheses the paper's (its Table of MAPF calls, 50 instances "
+                   "per count) where it has that map and count.")
+        out.append("")
         header = ["agents"] + [f"{MAP_TITLES.get(m, m)} {a}" for m in table.maps for a in mapf]
         out.append("| " + " | ".join(header) + " |")
         out.append("|" + "---|" * len(header))
@@ -232,8 +276,12 @@ def summary(table, algos, ablation, step_key, runs):
             for m in table.maps:
                 for a in mapf:
                     inst = table.runs(m, n, a)
-                    cells.append(fmt(mean(r.get("mapf_calls", 0) for r in inst.values()), 2)
-                                 if inst else "-")
+                    cell = fmt(mean(r.get("mapf_calls", 0) for r in inst.values()), 2) \
+                        if inst else "-"
+                    paper = paper_mapf_calls(m, n, a)
+                    if paper is not None:
+                        cell += f" ({paper})"
+                    cells.append(cell)
             out.append("| " + " | ".join(cells) + " |")
         failed = [r for r in runs if r.get("mapf_failed")]
         solve = mean(r.get("mapf_solve_ms") for r in runs if "mapf_solve_ms" in r)

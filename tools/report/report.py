@@ -154,11 +154,23 @@ class Table:
         return set.intersection(*sets) if sets else set()
 
 
-def step_field(runs):
-    # A per-run CPU time does not depend on how many runs shared the machine; wall-clock step
-    # times do, unless the sweep ran --jobs 1. Prefer the former where every line has it.
-    return "step_cpu_ms_mean" if runs and all("step_cpu_ms_mean" in r for r in runs) \
-        else "step_ms_mean"
+def add_timings(runs):
+    """Per line: step time (ms) and runtime (s, stepping only, planning excluded as in the paper).
+
+    A per-run CPU time does not depend on how many runs shared the machine; wall-clock times do,
+    unless the sweep ran --jobs 1. So a line's CPU time is preferred where it has one, and both
+    of its timings then come from the same clock. Returns how many lines had it.
+    """
+    cpu = 0
+    for r in runs:
+        if "step_cpu_ms_mean" in r:
+            cpu += 1
+            r["_step_ms"] = r["step_cpu_ms_mean"]
+            r["_runtime"] = r["step_cpu_ms_mean"] * r.get("steps", 0) / 1e3
+        else:
+            r["_step_ms"] = r.get("step_ms_mean")
+            r["_runtime"] = r.get("wall_s")
+    return cpu
 
 
 def plot_figure(plt, table, algos, rows, path_stem, formats, title):
@@ -207,14 +219,18 @@ def fmt(v, digits=0):
     return f"{v:.{digits}f}"
 
 
-def summary(table, algos, ablation, step_key, runs):
+def summary(table, algos, ablation, cpu_lines, runs):
     out = ["# corca report", ""]
     versions = sorted({r.get("version", "?") for r in runs})
     jobs = sorted({int(r["sweep_jobs"]) for r in runs if "sweep_jobs" in r})
-    jobs_note = (f"sweeps ran with --jobs {', '.join(map(str, jobs))}" if jobs
-                 else "the lines do not say with how many --jobs their sweeps ran")
-    out.append(f"{len(runs)} runs; corca versions {', '.join(versions)}; step time from "
-               f"`{step_key}`; {jobs_note}. Flowtime (s), runtime (s) and step time (ms) are "
+    silent = sum("sweep_jobs" not in r for r in runs)
+    jobs_note = (f"sweeps ran with --jobs {', '.join(map(str, jobs))}" if jobs else "")
+    if silent:
+        jobs_note += ("; " if jobs_note else "") + \
+            f"{silent} lines do not say with how many --jobs their sweep ran"
+    clock = (f"step time and runtime from per-run CPU time (`step_cpu_ms_mean`) on {cpu_lines} "
+             f"of them, from wall clock (`step_ms_mean`, `wall_s`) on {len(runs) - cpu_lines}")
+    out.append(f"{len(runs)} runs; corca versions {', '.join(versions)}; {clock}; {jobs_note}. Flowtime (s), runtime (s) and step time (ms) are "
                "means over solved runs; *co-solved* is the number of instances every algorithm "
                "of the figure solved, and `flowtime co` the mean over those.")
     for m in table.maps:
@@ -238,8 +254,8 @@ def summary(table, algos, ablation, step_key, runs):
             cells += [fmt(table.over_solved(m, n, a, "flowtime")) for a in algos]
             cells += [fmt(table.over_solved(m, n, a, "flowtime", both)) if both else "-"
                       for a in algos]
-            cells += [fmt(table.over_solved(m, n, a, "wall_s"), 2) for a in algos]
-            cells += [fmt(table.over_solved(m, n, a, step_key), 3) for a in algos]
+            cells += [fmt(table.over_solved(m, n, a, "_runtime"), 2) for a in algos]
+            cells += [fmt(table.over_solved(m, n, a, "_step_ms"), 3) for a in algos]
             out.append("| " + " | ".join(cells) + " |")
 
     if len(ablation) >= 2:
@@ -330,7 +346,7 @@ def main():
     os.makedirs(args.out_dir, exist_ok=True)
 
     table = Table(runs)
-    step_key = step_field(runs)
+    cpu_lines = add_timings(runs)
     rows = [
         ("success rate", table.success_rate),
         ("flowtime (x10^3 s)",
@@ -340,8 +356,8 @@ def main():
          lambda m, n, a: (lambda both: (lambda v: v / 1e3 if v is not None else None)(
              table.over_solved(m, n, a, "flowtime", both)) if both else None)(
              table.co_solved(m, n, algos))),
-        ("runtime (s)", lambda m, n, a: table.over_solved(m, n, a, "wall_s")),
-        ("step time (ms)", lambda m, n, a: table.over_solved(m, n, a, step_key)),
+        ("runtime (s)", lambda m, n, a: table.over_solved(m, n, a, "_runtime")),
+        ("step time (ms)", lambda m, n, a: table.over_solved(m, n, a, "_step_ms")),
     ]
     written = plot_figure(plt, table, algos, rows, os.path.join(args.out_dir, "figure"), formats,
                           "failed runs excluded from flowtime, runtime and step time")
@@ -351,7 +367,7 @@ def main():
                                "ablation: success rate")
     md = os.path.join(args.out_dir, "summary.md")
     with open(md, "w", encoding="utf-8") as f:
-        f.write(summary(table, algos, ablation, step_key, runs))
+        f.write(summary(table, algos, ablation, cpu_lines, runs))
     written.append(md)
     for w in written:
         print(f"wrote {w}")

@@ -103,6 +103,9 @@ TEST_F(ReplayTest, BadOutputAndFrameAreUsageErrors) {
   EXPECT_NE(r.text.find("gap.rec"), std::string::npos) << r.text;
   EXPECT_NE(r.text.find("last step 600"), std::string::npos) << r.text;
   EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+  r = run("inspect " + rec_ + " --frame 99999");
+  EXPECT_EQ(r.code, 3) << r.text;
+  EXPECT_NE(r.text.find("last step 600"), std::string::npos) << r.text;
 }
 
 TEST_F(ReplayTest, TruncatedRecordIsAnInputErrorNamingIt) {
@@ -113,6 +116,20 @@ TEST_F(ReplayTest, TruncatedRecordIsAnInputErrorNamingIt) {
   EXPECT_EQ(r.code, 3) << r.text;
   EXPECT_NE(r.text.find("cut.rec"), std::string::npos) << r.text;
   EXPECT_FALSE(fs::exists(dir_ / "cut.html"));
+}
+
+// tests/data/records/old-format.rec is a record without routes, corridors and contacts, as
+// corca wrote them before the viewer (made by make_old_record.py beside it).
+TEST(Replay, RecordWithoutTheViewerFieldsStillPlays) {
+  const std::string html =
+      (fs::temp_directory_path() / ("corca-old-" + std::to_string(::getpid()) + ".html")).string();
+  const Output r = run("replay tests/data/records/old-format.rec -o " + html);
+  ASSERT_EQ(r.code, 0) << r.text;
+  const std::string page = slurp(html);
+  EXPECT_NE(page.find("\"hasRoutes\":false"), std::string::npos);
+  EXPECT_NE(page.find("\"agents\":6"), std::string::npos);
+  fs::remove(html);
+  EXPECT_EQ(run("inspect tests/data/records/old-format.rec --frame 100").code, 0);
 }
 
 TEST(Replay, MissingAndForeignRecords) {

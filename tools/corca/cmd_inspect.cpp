@@ -23,12 +23,15 @@ Command addInspectCommand(CLI::App& parent) {
   Command c;
   c.app = parent.add_subcommand("inspect", "Print one frame of a run record as a table");
   c.app->add_option("record", *record, "Run record")->required()->check(CLI::ExistingFile);
-  c.app->add_option("--frame", *frame, "Step to print (default: the last)");
+  c.app->add_option("--frame", *frame, "Step to print (default: the last)")
+      ->check(CLI::NonNegativeNumber);
   c.run = [record, frame] {
     proto::RecordFrame shown;
     io::RecordState state;
     bool found = false;
+    std::int64_t lastStep = -1;
     const proto::RecordHeader header = io::readRecord(*record, [&](const proto::RecordFrame& f) {
+      lastStep = f.step();
       if (*frame >= 0 && f.step() > *frame) return;
       state.apply(f);
       shown = f;
@@ -36,6 +39,10 @@ Command addInspectCommand(CLI::App& parent) {
     });
     if (!found)
       throw InputError(*record, 0, "no frame at or before step " + std::to_string(*frame));
+    if (*frame > lastStep)
+      throw InputError(*record, 0,
+                       "step " + std::to_string(*frame) + " is past the record's last step " +
+                           std::to_string(lastStep));
     std::printf("%s %s step %lld\n", header.map().c_str(), header.algo().c_str(),
                 static_cast<long long>(shown.step()));
     std::printf("%5s %9s %9s %7s %9s %9s %8s %7s %4s %10s\n", "agent", "x", "y", "mode", "wp_x",

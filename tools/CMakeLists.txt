@@ -17,3 +17,7 @@ target_include_directories(corca PRIVATE ${PROJECT_SOURCE_DIR}
 target_link_libraries(corca PRIVATE corca_io CLI11::CLI11 PkgConfig::CAIRO)
 # `corca report` runs tools/report/report.py from this source tree unless told otherwise.
 target_compile_definitions(corca PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# An installed corca finds its report script at ../share/corca/report.py, next to itself.
+install(TARGETS corca RUNTIME DESTINATION bin)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/report/report.py DESTINATION share/corca)

@@ -140,6 +140,13 @@ void renderRecord(const std::string& recordPath, const std::string& outPath,
         cairo_rectangle(cr, x * cell, y * cell, cell, cell);
   cairo_fill(cr);
 
+  // Corridors (records since they carry them), faintly, so a picture shows where agents queue.
+  cairo_set_source_rgba(cr, 0.9, 0.78, 0.24, 0.3);
+  for (const proto::CellList& corridor : header.corridors())
+    for (const int c : corridor.cells())
+      if (c >= 0 && c < w * h) cairo_rectangle(cr, (c % w) * cell, (c / w) * cell, cell, cell);
+  cairo_fill(cr);
+
   const double radius = header.config().radius();
   const double px = 1.0 / scale;  // one pixel in metres
   if (options.trails) {
@@ -176,6 +183,15 @@ void renderRecord(const std::string& recordPath, const std::string& outPath,
     cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
     cairo_stroke(cr);
   }
+  // Agents in contact since the previous frame, ringed as in the replay page.
+  cairo_set_source_rgb(cr, 0.88, 0.06, 0.06);
+  cairo_set_line_width(cr, 3 * px);
+  for (const int i : shown.contacts()) {
+    if (i < 0 || i >= header.agents()) continue;
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, shown.positions(2 * i), shown.positions(2 * i + 1), radius + 2 * px, 0, 2 * M_PI);
+  }
+  cairo_stroke(cr);
 
   cairo_surface_flush(surface);
   if (!svg && cairo_surface_write_to_png(surface, outPath.c_str()) != CAIRO_STATUS_SUCCESS) {

@@ -65,12 +65,13 @@ try {
   const measured = await page.evaluate(async (seconds) => {
     const s = window.corcaReplay.stats;
     await new Promise((r) => setTimeout(r, 300));  // past the first, slower frames
-    const d0 = s.drawn, t0 = performance.now(), step0 = window.corcaReplay.shownStep();
+    const d0 = s.drawn, ms0 = s.drawMs, t0 = performance.now(), step0 = window.corcaReplay.shownStep();
     await new Promise((r) => setTimeout(r, seconds * 1000));
     return { fps: (s.drawn - d0) / ((performance.now() - t0) / 1000), step0,
-             step1: window.corcaReplay.shownStep() };
+             step1: window.corcaReplay.shownStep(), drawMs: (s.drawMs - ms0) / Math.max(1, s.drawn - d0) };
   }, Number(opt.seconds));
-  console.log(`drawn frames per second while playing: ${measured.fps.toFixed(1)}`);
+  console.log(`drawn frames per second while playing: ${measured.fps.toFixed(1)}, ` +
+              `${measured.drawMs.toFixed(2)} ms drawing each`);
   check(measured.fps >= Number(opt.minFps), `frame rate ${measured.fps.toFixed(1)} >= ${opt.minFps}`);
   check(measured.step1 > measured.step0, `playing advances (step ${measured.step0} -> ${measured.step1})`);
   await page.click("#play");  // pause

@@ -1,2 +1,3 @@
 add_executable(corca-agent main.cpp agent_process.cpp)
 target_link_libraries(corca-agent PRIVATE corca_dds)
+install(TARGETS corca-agent RUNTIME DESTINATION bin)

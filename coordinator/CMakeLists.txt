@@ -1,2 +1,3 @@
 add_executable(corca-coordinator main.cpp coordinator.cpp)
 target_link_libraries(corca-coordinator PRIVATE corca_dds corca_app)
+install(TARGETS corca-coordinator RUNTIME DESTINATION bin)

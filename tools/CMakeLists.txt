@@ -2,9 +2,29 @@
 # instance loading, parameter flags and planning exactly as `corca run` does them.
 file(GLOB CORCA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corca/*.cpp)
 list(REMOVE_ITEM CORCA_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/corca/main.cpp)
-add_library(corca_app STATIC ${CORCA_APP_SOURCES})
-target_include_directories(corca_app PUBLIC ${PROJECT_SOURCE_DIR})
+
+# The replay viewer page is edited as HTML and compiled into the binary.
+set(CORCA_VIEWER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/corca/replay_viewer_html.h)
+add_custom_command(
+  OUTPUT ${CORCA_VIEWER_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/corca/replay_viewer.html
+          -DOUT=${CORCA_VIEWER_HEADER} -DNAME=kReplayViewerHtml -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corca/replay_viewer.html
+          ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  COMMENT "Embedding the replay viewer page")
+
+add_library(corca_app STATIC ${CORCA_APP_SOURCES} ${CORCA_VIEWER_HEADER})
+target_include_directories(corca_app PUBLIC ${PROJECT_SOURCE_DIR}
+                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(corca_app PUBLIC corca_io corca_dds CLI11::CLI11 PkgConfig::CAIRO)
+# `corca report` runs tools/report/report.py from this source tree unless told otherwise.
+target_compile_definitions(corca_app PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(corca corca/main.cpp)
 target_link_libraries(corca PRIVATE corca_app)
+
+# An installed corca finds its report script at ../share/corca/report.py, next to itself, and
+# its DDS processes next to itself.
+install(TARGETS corca RUNTIME DESTINATION bin)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/report/report.py DESTINATION share/corca)

@@ -49,5 +49,7 @@ Command addRenderCommand(CLI::App& parent);
 Command addInspectCommand(CLI::App& parent);
 Command addPlanCommand(CLI::App& parent);
 Command addLaunchCommand(CLI::App& parent);
+Command addReplayCommand(CLI::App& parent);
+Command addReportCommand(CLI::App& parent);
 
 }  // namespace corca::cli

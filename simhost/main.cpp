@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   app.add_flag("--tolerate-loss", options.tolerateLoss,
                "Keep going when an agent process vanishes; its agents become static obstacles");
   app.add_option("--result", options.resultPath, "Also write the result line to this file");
+  app.add_option("--record", options.recordPath, "Write the run record here (as corca run does)");
+  app.add_option("--record-every", options.recordEvery, "Record one frame every K steps (1)")
+      ->check(CLI::PositiveNumber);
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);

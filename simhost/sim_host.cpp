@@ -21,7 +21,9 @@
 #include "dds/take.h"
 #include "io/map_files.h"
 #include "io/plan_io.h"
+#include "io/record_io.h"
 #include "io/result_io.h"
+#include "io/run_recorder.h"
 
 namespace corca::simhost {
 namespace {
@@ -85,6 +87,12 @@ class SimHost {
     spdlog::info("{} agents in {} processes; stepping", agents_, processes_.size());
 
     std::optional<Abort> abort = collect(0);
+    if (!abort && !options_.recordPath.empty()) {
+      record_.emplace(options_.recordPath,
+                      io::recordHeader(fleet_.mapName, fleet_.scenName, *fleet_.world, fleet_.tasks,
+                                       fleet_.plan, options_.recordEvery));
+      recordFrame(0);
+    }
     const auto start = Clock::now();
     startupSeconds_ = std::chrono::duration<double>(start - processStart_).count();
     std::int64_t step = 0;
@@ -98,6 +106,10 @@ class SimHost {
       if (abort) break;
       ++step;
       observe(step);
+      if (record_) {
+        encoder_.noteContacts(*monitor_);
+        if (step % options_.recordEvery == 0 || monitor_->finished()) recordFrame(step);
+      }
       if (options_.tolerateLoss && allLiveArrived()) break;
     }
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
@@ -185,10 +197,15 @@ class SimHost {
                      lost_};
       seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
     }
-    for (auto& [first, bundle] : inbox_[step])
+    tokens_.assign(agents_, std::nullopt);
+    for (auto& [first, bundle] : inbox_[step]) {
       for (const idl::AgentState& s : bundle.states())
         if (s.id() >= 0 && static_cast<std::size_t>(s.id()) < agents_)
           states_[static_cast<std::size_t>(s.id())] = dds::fromIdl(s);
+      for (const idl::CorridorToken& t : bundle.tokens())
+        if (t.agent() >= 0 && static_cast<std::size_t>(t.agent()) < agents_)
+          tokens_[static_cast<std::size_t>(t.agent())] = dds::fromIdl(t);
+    }
     countConflicts(inbox_[step]);
     return std::nullopt;
   }
@@ -269,6 +286,14 @@ class SimHost {
     monitor_->observe(step, positions_, velocities_);
   }
 
+  void recordFrame(std::int64_t step) {
+    std::vector<io::RecordedAgent> agents(agents_);
+    for (std::size_t i = 0; i < agents_; ++i)
+      agents[i] =
+          io::RecordedAgent{states_[i].position, states_[i].mode, states_[i].waypoint, tokens_[i]};
+    record_->write(encoder_.encode(step, agents, *monitor_));
+  }
+
   bool allLiveArrived() const {
     if (lost_.empty()) return false;
     const auto& atGoal = monitor_->atGoal();
@@ -323,7 +348,10 @@ class SimHost {
   std::optional<RunMonitor> monitor_;
   std::optional<AddressBook> book_;
   std::vector<Process> processes_;
-  std::vector<AgentState> states_;  // latest state of every agent
+  std::vector<AgentState> states_;                    // latest state of every agent
+  std::vector<std::optional<CorridorToken>> tokens_;  // and the token it sent with it
+  std::optional<io::RecordWriter> record_;
+  io::FrameEncoder encoder_;
   std::map<std::int64_t, std::map<std::int32_t, idl::StateBundle>> inbox_;
   std::vector<Vec2> positions_;
   std::vector<Vec2> velocities_;

@@ -18,6 +18,8 @@ struct SimHostOptions {
   bool realtime = false;      // pace ticks at dt of wall clock instead of as fast as possible
   bool tolerateLoss = false;  // a lost process's agents become static obstacles
   std::string resultPath;     // also write the result line here
+  std::string recordPath;     // write the run record here (io/proto/record.proto)
+  int recordEvery = 1;
 };
 
 // Prints the result as one JSON line on stdout (like `corca run`); returns 0 when the run was

@@ -22,6 +22,7 @@
 #include "tools/corca/command.h"
 #include "tools/corca/param_flags.h"
 #include "tools/corca/process_group.h"
+#include "tools/corca/render.h"
 #include "tools/corca/run_instance.h"
 
 namespace corca::cli {
@@ -46,6 +47,9 @@ struct LaunchFlags {
   bool json = false;
   std::string resultPath;
   std::string logDir;
+  std::string record;
+  int recordEvery = 1;
+  std::string picture;
 };
 
 std::string readAll(const fs::path& path) {
@@ -120,6 +124,12 @@ class Launch {
     std::vector<std::string> simhost = {siblingProgram("corca-simhost"), "--result",
                                         (logs_ / "result.json").string()};
     if (flags_.realtime) simhost.push_back("--realtime");
+    std::string recordPath = flags_.record;
+    if (recordPath.empty() && !flags_.picture.empty()) recordPath = (logs_ / "run.rec").string();
+    if (!recordPath.empty()) {
+      simhost.insert(simhost.end(), {"--record", fs::absolute(recordPath).string(),
+                                     "--record-every", std::to_string(flags_.recordEvery)});
+    }
     if (flags_.tolerateLoss) simhost.push_back("--tolerate-loss");
 
     installSignals();
@@ -148,7 +158,6 @@ class Launch {
 
     int failure = 0;
     std::string failureText;
-    bool simhostDone = false;
     long peakRssKb = 0;
     double cpuSeconds = 0.0;  // sim host and agents: the load-independent cost of the run
     while (group_.running() > 0) {
@@ -162,16 +171,28 @@ class Launch {
       if (!exit) continue;
       if (exit->index >= 2) peakRssKb = std::max(peakRssKb, exit->peakRssKb);
       if (exit->index >= 1) cpuSeconds += exit->cpuSeconds;
-      if (exit->index == simhostIndex) simhostDone = true;
       if (exit->exitCode != 0 && failure == 0) {
         failure = exit->exitCode > 0 ? exit->exitCode : kExitRuntime;
         const fs::path log = logs_ / logName(exit->index);
         failureText =
             names_[exit->index] + (exit->signal ? " died of signal " + std::to_string(exit->signal)
                                                 : " failed: " + lastLine(log));
-        // One failure ends the run: the others would only wait for it until their timeouts.
-        if (!simhostDone || exit->index != simhostIndex)
-          group_.stopAll(std::chrono::milliseconds(3000));
+      }
+      // A lost agent is the sim host's to notice (by its lease) and to name in the result; a
+      // failed coordinator or a finished sim host leaves nothing for the others to do.
+      const bool coordinatorFailed = exit->index == 0 && exit->exitCode != 0;
+      if (exit->index == simhostIndex || coordinatorFailed) {
+        std::vector<ChildExit> rest;
+        // Agents leave by themselves once they have seen the last tick.
+        const auto grace = Clock::now() + std::chrono::seconds(exit->index == simhostIndex ? 3 : 0);
+        while (group_.running() > 0 && Clock::now() < grace)
+          if (auto e = group_.waitAny(std::chrono::milliseconds(50))) rest.push_back(*e);
+        for (const ChildExit& e : group_.stopAll(std::chrono::milliseconds(2000)))
+          rest.push_back(e);
+        for (const ChildExit& e : rest) {
+          if (e.index >= 2) peakRssKb = std::max(peakRssKb, e.peakRssKb);
+          cpuSeconds += e.cpuSeconds;
+        }
       }
     }
     (void)start;
@@ -197,6 +218,12 @@ class Launch {
       std::cout << line << std::endl;
     else
       printSummary(result, result.agent_peak_rss_mb(), agentProcesses);
+    if (!flags_.picture.empty() && fs::exists(recordPath)) {
+      renderRecord(recordPath, flags_.picture, RenderOptions{});
+      if (!flags_.json) std::printf("  picture: %s\n", flags_.picture.c_str());
+    }
+    if (!flags_.record.empty() && !flags_.json)
+      std::printf("  record: %s\n", flags_.record.c_str());
     if (!failureText.empty()) std::fprintf(stderr, "corca: error: %s\n", failureText.c_str());
     cleanup();
     return failure == 0 ? kExitOk : kExitRuntime;
@@ -262,6 +289,10 @@ Command addLaunchCommand(CLI::App& parent) {
                   "Keep going when an agent process vanishes (its agents become obstacles)");
   c.app->add_flag("--json", flags->json, "Print the result as one JSON line");
   c.app->add_option("--result", flags->resultPath, "Also write the result JSON to this file");
+  c.app->add_option("--record", flags->record, "Write the run record here (the sim host's)");
+  c.app->add_option("--record-every", flags->recordEvery, "Record one frame every K steps (1)")
+      ->check(kPositiveInteger);
+  c.app->add_option("--picture", flags->picture, "Draw the run (.png or .svg) from its record");
   c.app->add_option("--logs", flags->logDir,
                     "Keep every process's log in this directory (default: a temporary one, "
                     "removed afterwards)");

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <optional>
-#include <set>
 
 #include "common/engine/simulation.h"
 #include "common/map/input_error.h"
@@ -14,6 +13,7 @@
 #include "io/plan_io.h"
 #include "io/record_io.h"
 #include "io/result_io.h"
+#include "io/run_recorder.h"
 #include "tools/corca/command.h"
 
 namespace corca::cli {
@@ -32,107 +32,14 @@ double threadCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-proto::RecordHeader recordHeader(const Instance& instance, const Params& params, int every,
-                                 const StaticWorld& world, const FleetPlan& plan) {
-  proto::RecordHeader h;
-  h.set_version(CORCA_VERSION);
-  h.set_map(baseName(instance.mapPath));
-  h.set_scen(baseName(instance.scenPath));
-  h.set_map_width(instance.grid.width());
-  h.set_map_height(instance.grid.height());
-  std::string blocked(static_cast<std::size_t>(instance.grid.cellCount()), '\0');
-  for (int i = 0; i < instance.grid.cellCount(); ++i)
-    blocked[static_cast<std::size_t>(i)] = instance.grid.blocked(instance.grid.cellOf(i)) ? 1 : 0;
-  h.set_blocked(blocked);
-  h.set_cell_size(instance.grid.cellSize());
-  *h.mutable_config() = io::toProto(params);
-  for (const AgentTask& t : instance.scenario.agents) {
-    h.add_starts(static_cast<float>(t.start.x()));
-    h.add_starts(static_cast<float>(t.start.y()));
-    h.add_goals(static_cast<float>(t.goal.x()));
-    h.add_goals(static_cast<float>(t.goal.y()));
+std::vector<io::RecordedAgent> recordedAgents(const Simulation& sim) {
+  std::vector<io::RecordedAgent> agents(sim.agentCount());
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const Decision& d = sim.lastDecisions()[i];
+    agents[i] = io::RecordedAgent{sim.positions()[i], d.mode, d.waypoint, d.token};
   }
-  h.set_agents(static_cast<std::int32_t>(instance.scenario.agents.size()));
-  h.set_algo(algorithmName(params.algorithm));
-  h.set_every(every);
-  // What the replay viewer draws on demand: plans and corridors are fixed for the run, so they
-  // go in the header once rather than in frames.
-  const Grid& grid = instance.grid;
-  for (const AgentPlan& agent : plan.agents) {
-    proto::AgentRoute* route = h.add_routes();
-    for (const Cell& c : agent.guidance) route->add_guidance(grid.index(c));
-    for (const Vec2& w : agent.waypoints) {
-      route->add_waypoints(static_cast<float>(w.x()));
-      route->add_waypoints(static_cast<float>(w.y()));
-    }
-  }
-  for (const Corridor& corridor : world.corridors.corridors()) {
-    proto::CellList* cells = h.add_corridors();
-    for (const Cell& c : corridor.cells) cells->add_cells(grid.index(c));
-  }
-  return h;
+  return agents;
 }
-
-// Encodes frames with waypoints and tokens only for the agents whose values changed.
-class FrameEncoder {
- public:
-  // Called after every step, recorded or not, so that a contact between two recorded frames
-  // still shows in the next one.
-  void noteContacts(const Simulation& sim) {
-    for (const int i : sim.monitor().agentsInContact()) contacts_.insert(i);
-  }
-
-  proto::RecordFrame encode(const Simulation& sim) {
-    proto::RecordFrame f;
-    f.set_step(sim.steps());
-    for (const int i : contacts_) f.add_contacts(i);
-    contacts_.clear();
-    std::string modes;
-    std::string tokenStatus;
-    std::string tokenDirection;
-    last_.resize(sim.agentCount());
-    for (std::size_t i = 0; i < sim.agentCount(); ++i) {
-      f.add_positions(static_cast<float>(sim.positions()[i].x()));
-      f.add_positions(static_cast<float>(sim.positions()[i].y()));
-      const Decision& d = sim.lastDecisions()[i];
-      modes.push_back(static_cast<char>(sim.monitor().atGoal()[i] ? AgentMode::kParked : d.mode));
-      const Snapshot now{static_cast<float>(d.waypoint.x()),
-                         static_cast<float>(d.waypoint.y()),
-                         d.token ? d.token->corridor : -1,
-                         d.token ? d.token->claimStep : 0,
-                         d.token ? 1 + static_cast<int>(d.token->status) : 0,
-                         d.token ? d.token->direction : 0};
-      if (first_ || !(now == last_[i])) {
-        f.add_changed(static_cast<std::int32_t>(i));
-        f.add_waypoints(now.x);
-        f.add_waypoints(now.y);
-        f.add_token_corridor(now.corridor);
-        f.add_token_claim_step(now.claimStep);
-        tokenStatus.push_back(static_cast<char>(now.status));
-        tokenDirection.push_back(static_cast<char>(now.direction));
-        last_[i] = now;
-      }
-    }
-    first_ = false;
-    f.set_modes(modes);
-    f.set_token_status(tokenStatus);
-    f.set_token_direction(tokenDirection);
-    return f;
-  }
-
- private:
-  struct Snapshot {
-    float x = 0, y = 0;
-    int corridor = -1;
-    std::int64_t claimStep = 0;
-    int status = 0;
-    int direction = 0;
-    bool operator==(const Snapshot&) const = default;
-  };
-  std::vector<Snapshot> last_;
-  bool first_ = true;
-  std::set<int> contacts_;
-};
 
 }  // namespace
 
@@ -182,11 +89,12 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
   const double planSeconds = secondsSince(planStart);
 
   std::optional<io::RecordWriter> record;
-  FrameEncoder encoder;
+  io::FrameEncoder encoder;
   if (!options.recordPath.empty()) {
     record.emplace(options.recordPath,
-                   recordHeader(instance, params, options.recordEvery, *world, plan));
-    record->write(encoder.encode(sim));
+                   io::recordHeader(baseName(instance.mapPath), baseName(instance.scenPath), *world,
+                                    instance.scenario.agents, plan, options.recordEvery));
+    record->write(encoder.encode(sim.steps(), recordedAgents(sim), sim.monitor()));
   }
 
   double wall = 0.0;
@@ -200,9 +108,9 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
     const double seconds = secondsSince(stepStart);
     wall += seconds;
     stepMax = std::max(stepMax, seconds);
-    if (record) encoder.noteContacts(sim);
+    if (record) encoder.noteContacts(sim.monitor());
     if (record && (sim.steps() % options.recordEvery == 0 || sim.finished()))
-      record->write(encoder.encode(sim));
+      record->write(encoder.encode(sim.steps(), recordedAgents(sim), sim.monitor()));
   }
 
   proto::RunResult result =

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -141,10 +142,42 @@ TEST_F(SweepTest, UsageErrorsExit2) {
   EXPECT_EQ(sweep(std::string(kTiny)).exitCode, 2);  // no --out
   EXPECT_EQ(sweep(std::string(kTiny) + out + " --instances 3-1").exitCode, 2);
   EXPECT_EQ(sweep(std::string(kTiny) + out + " -- --map x.map").exitCode, 2);
-  const Outcome dds = sweep(std::string(kTiny) + out + " --runtime dds");
-  EXPECT_EQ(dds.exitCode, 2);
-  EXPECT_NE(dds.err.find("not available yet"), std::string::npos) << dds.err;
+  const Outcome runtime = sweep(std::string(kTiny) + out + " --runtime carrier-pigeon");
+  EXPECT_EQ(runtime.exitCode, 2);
+  EXPECT_NE(runtime.err.find("unknown runtime"), std::string::npos) << runtime.err;
   EXPECT_FALSE(fs::exists(path("results.jsonl")));
+}
+
+// The same sweep over DDS (every run a real corca launch) gives the in-process results.
+TEST_F(SweepTest, DdsRuntimeGivesTheInProcessResults) {
+  const std::string inprocess = path("inprocess.jsonl");
+  const std::string dds = path("dds.jsonl");
+  const char* const tiny =
+      "--maps data/maps/random-64-64-10.map --agents 6 --instances 1-2 --algos orca,corca "
+      "--max-steps 150 --jobs 2";
+  ASSERT_EQ(sweep(std::string(tiny) + " --out '" + inprocess + "'").exitCode, 0);
+  const Outcome o =
+      sweep(std::string(tiny) + " --runtime dds --domain-base 140 --out '" + dds + "'");
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const auto field = [](const std::string& line, const std::string& key) {
+    const auto at = line.find("\"" + key + "\":");
+    if (at == std::string::npos) return std::string("missing");
+    const auto start = at + key.size() + 3;
+    return line.substr(start, line.find_first_of(",}", start) - start);
+  };
+  const auto keyed = [&](const std::string& file) {
+    std::map<std::string, std::string> out;
+    for (const std::string& line : lines(file))
+      out[field(line, "scen") + field(line, "algo")] =
+          field(line, "steps") + " " + field(line, "flowtime") + " " + field(line, "stop_reason");
+    return out;
+  };
+  const auto a = keyed(inprocess);
+  const auto b = keyed(dds);
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_EQ(a, b);
+  for (const std::string& line : lines(dds))
+    EXPECT_NE(line.find("\"runtime\":\"dds\""), std::string::npos) << line;
 }
 
 TEST_F(SweepTest, BadSweepFileLineExits3NamingTheLine) {

@@ -72,6 +72,7 @@ class CancelSignals {
 struct SweepFlags {
   std::string sweepFile;
   std::optional<std::string> maps, agents, instances, algos, jobs, timeLimit, maxSteps, runtime;
+  int domainBase = 100;
   std::vector<std::string> scenPatterns;
   std::string out;
   std::vector<std::string> passthrough;
@@ -367,14 +368,19 @@ std::string selfPath() {
   return error ? std::string("corca") : path.string();
 }
 
-// The one place that says how a run is carried out. Only in-process runs exist so far; the DDS
-// runtime (`--runtime dds`, refused by applySetting until then) dispatches on spec.runtime here.
+// The one place that says how a run is carried out: `corca run` in-process, or `corca launch`
+// over DDS on a domain of its own per worker, so concurrent runs never meet.
 std::vector<std::string> childArgv(const std::string& self, const PlannedRun& run,
                                    const SweepSpec& spec,
-                                   const std::vector<std::string>& passthrough) {
-  std::vector<std::string> argv = {self,     "run",        "--map",    run.mapPath,
-                                   "--scen", run.scenPath, "--agents", std::to_string(run.agents),
-                                   "--algo", run.algo,     "--json"};
+                                   const std::vector<std::string>& passthrough, int domain) {
+  const bool dds = spec.runtime == "dds";
+  std::vector<std::string> argv = {
+      self,       dds ? "launch" : "run",     "--map",  run.mapPath, "--scen", run.scenPath,
+      "--agents", std::to_string(run.agents), "--algo", run.algo,    "--json"};
+  if (dds) {
+    argv.push_back("--domain");
+    argv.push_back(std::to_string(domain));
+  }
   if (spec.maxSteps) {
     argv.push_back("--max-steps");
     argv.push_back(std::to_string(*spec.maxSteps));
@@ -444,13 +450,13 @@ int runSweep(const SweepFlags& flags) {
   // Not a path: every run uses this very build even if the binary is rebuilt mid-sweep.
   options.program = "/proc/self/exe";
   const std::string self = selfPath();
-  const auto worker = [&] {
+  const auto worker = [&](int slot) {
     while (gCancelSignal.load() == 0) {
       const std::size_t index = next++;
       if (index >= pending.size()) return;
       const PlannedRun& run = pending[index];
-      const SubprocessResult result =
-          runSubprocess(childArgv(self, run, spec, flags.passthrough), options);
+      const SubprocessResult result = runSubprocess(
+          childArgv(self, run, spec, flags.passthrough, flags.domainBase + slot), options);
       // An interrupted run is not a result; leaving it out lets the resumed sweep redo it.
       if (result.cancelled) return;
       Outcome outcome;
@@ -476,7 +482,7 @@ int runSweep(const SweepFlags& flags) {
   };
   std::vector<std::thread> threads;
   const std::size_t workers = std::min(pending.size(), static_cast<std::size_t>(jobs));
-  for (std::size_t k = 0; k < workers; ++k) threads.emplace_back(worker);
+  for (std::size_t k = 0; k < workers; ++k) threads.emplace_back(worker, static_cast<int>(k));
   for (std::thread& t : threads) t.join();
 
   progress.finish(skipped);
@@ -524,8 +530,12 @@ Command addSweepCommand(CLI::App& parent) {
       ->type_name("SECONDS");
   app.add_option("--max-steps", flags->maxSteps, "Step limit per run (corca run's default)")
       ->type_name("INT");
-  app.add_option("--runtime", flags->runtime, "inprocess (dds: not available yet)")
+  app.add_option("--runtime", flags->runtime,
+                 "inprocess (default), or dds: every run through corca launch, identical results")
       ->type_name("NAME");
+  app.add_option("--domain-base", flags->domainBase,
+                 "With --runtime dds: worker k uses DDS domain base + k")
+      ->check(CLI::Range(0, 200));
   app.add_option("run-flags", flags->passthrough,
                  "After --: run parameters passed to every corca run (e.g. -- --radius 0.4)");
   c.run = [flags] { return runSweep(*flags); };

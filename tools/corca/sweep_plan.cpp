@@ -179,10 +179,8 @@ void applySetting(SweepSpec& spec, std::string_view rawKey, std::string_view val
     spec.maxSteps = steps;
   } else if (key == "runtime") {
     const std::string runtime(trim(value));
-    if (runtime == "dds")
-      throw std::invalid_argument("runtime dds is not available yet (use inprocess)");
-    if (runtime != "inprocess")
-      throw std::invalid_argument("unknown runtime '" + runtime + "' (inprocess)");
+    if (runtime != "inprocess" && runtime != "dds")
+      throw std::invalid_argument("unknown runtime '" + runtime + "' (inprocess or dds)");
     spec.runtime = runtime;
   } else {
     std::string known;

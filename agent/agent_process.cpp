@@ -11,6 +11,7 @@
 #include "common/protocol/audience.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
+#include "dds/process_main.h"
 #include "dds/ready_roster.h"
 #include "dds/take.h"
 
@@ -65,6 +66,7 @@ class AgentProcess {
       if (tick->stop()) {
         spdlog::info("{}: run over at step {} ({})", blockName(options_.first, options_.count),
                      tick->step(), tick->stop_reason());
+        if (dds::canLeaveNow(options_.process.bus.transport)) dds::leaveNow(0);
         return 0;
       }
       if (initial) {

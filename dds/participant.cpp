@@ -67,7 +67,9 @@ void applyLimits(fdds::ResourceLimitsQosPolicy& limits, TopicKind kind) {
   limits.max_instances = kMaxProcesses;
   limits.max_samples_per_instance = specOf(kind).depth;
   limits.max_samples = kMaxProcesses * specOf(kind).depth;
-  limits.allocated_samples = 16;
+  // Samples are allocated as they come: a bundle type's maximum size (fastddsgen assumes 100
+  // elements per sequence) times a preallocated pool per writer would cost megabytes per process.
+  limits.allocated_samples = 2;
 }
 
 Duration_t seconds(double s) {
@@ -206,6 +208,7 @@ fdds::DataWriter* Participant::createWriter(fdds::Topic* topic, TopicKind kind) 
   // A lost datagram is repaired after one heartbeat period; the default 3 s would stall a step.
   qos.reliable_writer_qos().times.heartbeatPeriod = seconds(0.05);
   qos.data_sharing().off();
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
   // The setup is large (the whole plan) and goes out in fragments.
   if (kind == TopicKind::kSetup) qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
   fdds::DataWriter* w = publisher_->create_datawriter(topic, qos);
@@ -223,6 +226,7 @@ fdds::DataReaderQos readerQos(TopicKind kind) {
   qos.history().depth = specOf(kind).depth;
   applyLimits(qos.resource_limits(), kind);
   qos.data_sharing().off();
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
   return qos;
 }
 

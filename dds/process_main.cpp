@@ -4,6 +4,8 @@
 #include <spdlog/spdlog.h>
 
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "common/map/input_error.h"
@@ -39,6 +41,18 @@ int runProcess(const std::string& program, const std::string& logLevel,
     std::cerr << program << ": error: " << e.what() << "\n";
     return kExitRuntime;
   }
+}
+
+void leaveNow(int code) {
+  spdlog::default_logger()->flush();
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
+}
+
+bool canLeaveNow(const std::string& transport) {
+  return transport != "shm";
 }
 
 }  // namespace corca::dds

@@ -20,4 +20,12 @@ inline constexpr int kExitInterrupted = 130;
 int runProcess(const std::string& program, const std::string& logLevel,
                const std::function<int(const std::atomic<bool>& stop)>& work);
 
+// Ends the process at once, without tearing down its participant. Used once a run is over: when
+// dozens of participants leave together, Fast DDS 2.9 can abort in a survivor's lease check
+// (PDP::check_remote_participant_liveliness), so a finished fleet leaves without goodbyes and
+// the peers forget it by lease. Over UDP nothing is left behind; with shared memory the
+// participant is deleted normally instead (its segments would otherwise stay in /dev/shm).
+[[noreturn]] void leaveNow(int code);
+bool canLeaveNow(const std::string& transport);
+
 }  // namespace corca::dds

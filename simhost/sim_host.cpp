@@ -327,11 +327,11 @@ class SimHost {
     const std::string line = io::toJson(result);
     std::cout << line << "\n" << std::flush;
     if (!options_.resultPath.empty()) io::writeTextFile(options_.resultPath, line + "\n");
-    if (abort) {
-      std::cerr << "corca-simhost: error: " << abort->detail << "\n";
-      return dds::kExitRuntime;
-    }
-    return dds::kExitOk;
+    const int code = abort ? dds::kExitRuntime : dds::kExitOk;
+    if (abort) std::cerr << "corca-simhost: error: " << abort->detail << "\n";
+    if (record_) record_.reset();  // flushed and closed before leaving
+    if (dds::canLeaveNow(options_.process.bus.transport)) dds::leaveNow(code);
+    return code;
   }
 
   SimHostOptions options_;

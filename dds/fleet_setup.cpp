@@ -82,7 +82,8 @@ Fleet awaitSetup(eprosima::fastdds::dds::DataReader* reader, Wakeup& wakeup, int
     if (std::chrono::steady_clock::now() > deadline) {
       throw std::runtime_error("no coordinator published a setup on DDS domain " +
                                std::to_string(domain) + " within " + std::to_string(seconds) +
-                               " s (is corca-coordinator running with the same --domain?)");
+                               " s (is corca-coordinator running with the same --domain? It "
+                               "leaves once every agent of its run has acknowledged the setup)");
     }
     seen = wakeup.waitAfter(seen, std::chrono::milliseconds(100));
   }

@@ -248,10 +248,10 @@ fdds::DataReader* Participant::inboxReader(std::int32_t first, Wakeup& wakeup) {
   return r;
 }
 
-void Participant::onPeerLost(
-    std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&)> callback) {
+void Participant::onPeerChange(
+    std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&, bool)> callback) {
   std::lock_guard lock(peerMutex_);
-  peerLost_ = std::move(callback);
+  peerChange_ = std::move(callback);
 }
 
 eprosima::fastrtps::rtps::GuidPrefix_t Participant::prefix() const {
@@ -261,10 +261,11 @@ eprosima::fastrtps::rtps::GuidPrefix_t Participant::prefix() const {
 void Participant::on_participant_discovery(
     fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
   using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
-  if (info.status != Status::REMOVED_PARTICIPANT && info.status != Status::DROPPED_PARTICIPANT)
-    return;
+  const bool gone =
+      info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT;
+  if (!gone && info.status != Status::DISCOVERED_PARTICIPANT) return;
   std::lock_guard lock(peerMutex_);
-  if (peerLost_) peerLost_(info.info.m_guid.guidPrefix);
+  if (peerChange_) peerChange_(info.info.m_guid.guidPrefix, gone);
 }
 
 eprosima::fastrtps::rtps::GuidPrefix_t writerPrefix(const fdds::SampleInfo& info) {

@@ -65,8 +65,10 @@ class Participant : public eprosima::fastdds::dds::DomainParticipantListener {
   eprosima::fastdds::dds::DataWriter* inboxWriter(std::int32_t first);
   eprosima::fastdds::dds::DataReader* inboxReader(std::int32_t first, Wakeup& wakeup);
 
-  // Called from a Fast DDS thread when a remote participant is gone (lease expired or it left).
-  void onPeerLost(std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&)> callback);
+  // Called from a Fast DDS thread when a remote participant is gone (lease expired or it left:
+  // gone = true) or is (re)discovered (gone = false); a participant dropped under load comes back.
+  void onPeerChange(
+      std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&, bool gone)> callback);
   eprosima::fastrtps::rtps::GuidPrefix_t prefix() const;
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
@@ -88,7 +90,7 @@ class Participant : public eprosima::fastdds::dds::DomainParticipantListener {
   std::map<std::int32_t, eprosima::fastdds::dds::DataWriter*> inboxWriters_;
   std::vector<std::unique_ptr<ReaderListener>> listeners_;
   std::mutex peerMutex_;
-  std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&)> peerLost_;
+  std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&, bool)> peerChange_;
 };
 
 // The participant prefix of the writer that sent a sample (to tell processes apart).

@@ -52,7 +52,7 @@ void leaveNow(int code) {
 }
 
 bool canLeaveNow(const std::string& transport) {
-  return transport != "shm";
+  return transport == "udp";
 }
 
 }  // namespace corca::dds

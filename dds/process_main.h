@@ -24,7 +24,8 @@ int runProcess(const std::string& program, const std::string& logLevel,
 // dozens of participants leave together, Fast DDS 2.9 can abort in a survivor's lease check
 // (PDP::check_remote_participant_liveliness), so a finished fleet leaves without goodbyes and
 // the peers forget it by lease. Over UDP nothing is left behind; with shared memory the
-// participant is deleted normally instead (its segments would otherwise stay in /dev/shm).
+// participant is deleted normally instead (its segments would otherwise stay in /dev/shm), and
+// so it is under a profile, which may use shared memory.
 [[noreturn]] void leaveNow(int code);
 bool canLeaveNow(const std::string& transport);
 

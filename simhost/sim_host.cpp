@@ -58,10 +58,13 @@ class SimHost {
     statesReader_ = participant_.reader(dds::TopicKind::kStates, wakeup_);
     tickWriter_ = participant_.writer(dds::TopicKind::kTick);
     readyWriter_ = participant_.writer(dds::TopicKind::kReady);
-    participant_.onPeerLost([this](const Prefix& prefix) {
+    participant_.onPeerChange([this](const Prefix& prefix, bool gone) {
       {
         std::lock_guard lock(lostMutex_);
-        lostPrefixes_.push_back(prefix);
+        if (gone)
+          goneSince_.emplace(prefix, Clock::now());
+        else
+          goneSince_.erase(prefix);
       }
       wakeup_.notify();
     });
@@ -143,17 +146,20 @@ class SimHost {
       processes_.push_back(Process{b.first, b.count, b.prefix, b.pid, false});
   }
 
-  // Marks processes whose participant is gone; returns an abort unless losses are tolerated.
-  std::optional<Abort> checkLosses() {
-    std::vector<Prefix> gone;
+  // Marks as lost the processes among `late` (their bundle of this step is missing) whose
+  // participant has been gone for half a lease without coming back: under load a live
+  // participant can miss its lease and be rediscovered at its next announcement, and one whose
+  // bundles still arrive is alive whatever discovery says. Returns an abort unless losses are
+  // tolerated.
+  std::optional<Abort> checkLosses(const std::vector<std::size_t>& late) {
+    const auto settle = std::chrono::duration<double>(options_.process.bus.leaseSeconds / 2.0);
+    std::vector<std::int32_t> lostNow;
     {
       std::lock_guard lock(lostMutex_);
-      gone.swap(lostPrefixes_);
-    }
-    std::vector<std::int32_t> lostNow;
-    for (const Prefix& prefix : gone) {
-      for (Process& p : processes_) {
-        if (p.lost || !(p.prefix == prefix)) continue;
+      for (std::size_t index : late) {
+        Process& p = processes_[index];
+        const auto gone = goneSince_.find(p.prefix);
+        if (p.lost || gone == goneSince_.end() || Clock::now() - gone->second < settle) continue;
         p.lost = true;
         for (std::int32_t id = p.first; id < p.first + p.count; ++id) lostNow.push_back(id);
       }
@@ -177,8 +183,11 @@ class SimHost {
         if (bundle.step() < step || dds::writerPrefix(info) == participant_.prefix()) continue;
         inbox_[bundle.step()][bundle.first_agent()] = std::move(bundle);
       }
-      if (auto abort = checkLosses()) return abort;
       auto& got = inbox_[step];
+      std::vector<std::size_t> late;
+      for (std::size_t i = 0; i < processes_.size(); ++i)
+        if (!processes_[i].lost && !got.count(processes_[i].first)) late.push_back(i);
+      if (auto abort = checkLosses(late)) return abort;
       std::vector<std::int32_t> missing;
       for (const Process& p : processes_) {
         if (p.lost) {
@@ -356,7 +365,7 @@ class SimHost {
   std::vector<Vec2> positions_;
   std::vector<Vec2> velocities_;
   std::mutex lostMutex_;
-  std::vector<Prefix> lostPrefixes_;
+  std::map<Prefix, Clock::time_point> goneSince_;  // participants gone and not back
   std::vector<std::int32_t> lost_;
   std::int32_t corridorConflicts_ = 0;
   Clock::time_point processStart_ = Clock::now();

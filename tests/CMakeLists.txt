@@ -26,6 +26,25 @@ if(CORCA_DDS_TESTS AND NOT CORCA_SANITIZE)
   gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
 endif()
 
+# DDS integration: the real coordinator, sim host and agent processes over Fast DDS (launch
+# equals run, lost and late processes, startup errors). Each test has its own DDS domain
+# (150-230), so `ctest -j` runs them side by side.
+file(GLOB CORCA_DDS_INTEGRATION_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/dds_integration/*_test.cpp)
+if(CORCA_DDS_INTEGRATION_TESTS AND NOT CORCA_SANITIZE)
+  add_executable(corca_dds_integration_tests ${CORCA_DDS_INTEGRATION_TESTS})
+  target_link_libraries(corca_dds_integration_tests PRIVATE corca_io GTest::gtest_main)
+  target_compile_definitions(
+    corca_dds_integration_tests
+    PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CORCA_BIN="$<TARGET_FILE:corca>"
+            CORCA_AGENT_BIN="$<TARGET_FILE:corca-agent>"
+            CORCA_SIMHOST_BIN="$<TARGET_FILE:corca-simhost>"
+            CORCA_COORDINATOR_BIN="$<TARGET_FILE:corca-coordinator>")
+  add_dependencies(corca_dds_integration_tests corca corca-agent corca-simhost corca-coordinator)
+  gtest_discover_tests(corca_dds_integration_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS dds TIMEOUT 150)
+endif()
+
 # The replay viewer in a real headless browser: Debian's chromium driven by puppeteer-core
 # (tests/browser, installed by scripts/setup.sh). Fails, never skips, when either is missing.
 add_test(NAME browser.replay

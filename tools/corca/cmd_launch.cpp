@@ -18,6 +18,7 @@
 #include "dds/bus_flags.h"
 #include "io/config_io.h"
 #include "io/map_files.h"
+#include "io/plan_io.h"
 #include "io/result_io.h"
 #include "tools/corca/command.h"
 #include "tools/corca/param_flags.h"
@@ -99,6 +100,11 @@ class Launch {
   int run() {
     const Params params = flags_.params.resolve();
     const Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
+    if (!flags_.plan.empty()) {
+      // A plan for another instance is refused here too, not after the fleet has started.
+      const SavedPlan saved{flags_.plan, io::readPlanFile(flags_.plan)};
+      planInstance(StaticWorld(instance.grid, params), instance, &saved);
+    }
     const auto agents = static_cast<int>(instance.scenario.agents.size());
     makeLogDir();
     const fs::path config = logs_ / "config.txtpb";
@@ -171,7 +177,13 @@ class Launch {
       if (!exit) continue;
       if (exit->index >= 2) peakRssKb = std::max(peakRssKb, exit->peakRssKb);
       if (exit->index >= 1) cpuSeconds += exit->cpuSeconds;
-      if (exit->exitCode != 0 && failure == 0) {
+      // With --tolerate-loss a dead agent is part of the run, which the sim host reports on.
+      const bool toleratedLoss = flags_.tolerateLoss && exit->index >= 2;
+      if (toleratedLoss && exit->exitCode != 0)
+        std::fprintf(stderr, "corca: warning: %s ended (%s); the run goes on without it\n",
+                     names_[exit->index].c_str(),
+                     exit->signal ? ("signal " + std::to_string(exit->signal)).c_str() : "error");
+      if (exit->exitCode != 0 && failure == 0 && !toleratedLoss) {
         failure = exit->exitCode > 0 ? exit->exitCode : kExitRuntime;
         const fs::path log = logs_ / logName(exit->index);
         failureText =
@@ -257,6 +269,11 @@ class Launch {
   }
 
   void cleanup() {
+    // A child killed outright cannot remove its shared-memory segments; Fast DDS's own tool
+    // removes those nobody holds any more.
+    if (flags_.process.bus.transport == "shm" &&
+        std::system("fastdds shm clean >/dev/null 2>&1") != 0)
+      std::fprintf(stderr, "corca: warning: 'fastdds shm clean' failed; see /dev/shm\n");
     if (!keepLogs_) {
       std::error_code ignored;
       fs::remove_all(logs_, ignored);

@@ -1,0 +1,71 @@
+// `corca launch` (coordinator, sim host and agent processes over real Fast DDS) gives exactly
+// the run of `corca run` (the in-process engine): lock-step determinism, for every algorithm.
+#include <gtest/gtest.h>
+
+#include <tuple>
+
+#include "dds_process.h"
+
+namespace corca::it {
+namespace {
+
+// Adding an algorithm is one line here; those `corca run` does not know (exit 2) are skipped.
+const std::vector<std::string> kAlgos = {"orca",          "corca",     "lns-orca",
+                                         "corca-nodrift", "orca-mapf", "corca-mapf"};
+
+const std::vector<Instance> kInstances = {
+    {"gap-64-64.map", "gap/gap-64-64-1.scen", 12, "", 600},
+    {"random-64-64-10.map", "random-64-64-10-random-2.scen", 10, "", 400},
+};
+
+// Domains 150-165: 150 + 2 * algo + instance (up to 8 algorithms).
+constexpr int kFirstDomain = 150;
+
+class Equivalence : public ::testing::TestWithParam<std::tuple<std::size_t, std::size_t>> {};
+
+void checkLaunch(const Instance& instance, int domain, int agentsPerProcess,
+                 const std::string& tag) {
+  DomainGuard guard(domain);
+  TempDir dir(tag);
+  if (!algoAvailable(instance.algo, dir)) GTEST_SKIP() << instance.algo << " is not built in";
+  const proto::RunResult reference = runInProcess(instance, dir);
+  const Output o = runToEnd(
+      launchArgs(instance, domain, {"--agents-per-process", std::to_string(agentsPerProcess)}), dir,
+      "launch");
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  const auto dds = parseResult(o.out);
+  ASSERT_TRUE(dds) << o.out << o.err;
+  expectSameRun(*dds, reference);
+  EXPECT_EQ(dds->processes(), (instance.agents + agentsPerProcess - 1) / agentsPerProcess);
+  EXPECT_EQ(dds->stop_detail(), "");
+  EXPECT_TRUE(awaitDomainEmpty(domain).empty()) << describe(domainProcesses(domain));
+}
+
+TEST_P(Equivalence, LaunchEqualsInProcess) {
+  const auto [algo, inst] = GetParam();
+  Instance instance = kInstances[inst];
+  instance.algo = kAlgos[algo];
+  checkLaunch(instance, kFirstDomain + 2 * static_cast<int>(algo) + static_cast<int>(inst), 1,
+              "eq-" + instance.algo);
+}
+
+INSTANTIATE_TEST_SUITE_P(AlgosAndInstances, Equivalence,
+                         ::testing::Combine(::testing::Range<std::size_t>(0, kAlgos.size()),
+                                            ::testing::Range<std::size_t>(0, kInstances.size())),
+                         [](const ::testing::TestParamInfo<Equivalence::ParamType>& info) {
+                           std::string name = kAlgos[std::get<0>(info.param)] + "_" +
+                                              (std::get<1>(info.param) == 0 ? "gap" : "random");
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+// Blocks of agents per process take part in the same lock-step run.
+TEST(EquivalenceBlocks, CorcaGapFourAgentsPerProcess) {
+  Instance instance = kInstances[0];
+  instance.algo = "corca";
+  checkLaunch(instance, 166, 4, "eq-block");
+}
+
+}  // namespace
+}  // namespace corca::it

@@ -53,6 +53,8 @@ proto::Config toProto(const Params& p) {
   c.set_drift_alpha(p.driftAlpha);
   c.set_expansion_reach(p.expansionReach);
   c.set_corridor_batch_limit(p.corridorBatchLimit);
+  c.set_mapf_stall_window(p.mapfStallWindow);
+  c.set_mapf_stall_speed(p.mapfStallSpeed);
   return c;
 }
 
@@ -82,6 +84,8 @@ Params applyConfig(const proto::Config& c, Params p, const std::string& source) 
   if (c.has_drift_alpha()) p.driftAlpha = c.drift_alpha();
   if (c.has_expansion_reach()) p.expansionReach = c.expansion_reach();
   if (c.has_corridor_batch_limit()) p.corridorBatchLimit = c.corridor_batch_limit();
+  if (c.has_mapf_stall_window()) p.mapfStallWindow = c.mapf_stall_window();
+  if (c.has_mapf_stall_speed()) p.mapfStallSpeed = c.mapf_stall_speed();
   if (const auto problem = checkParams(p)) throw InputError(source, 0, *problem);
   return p;
 }

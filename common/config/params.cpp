@@ -55,6 +55,9 @@ std::optional<std::string> checkParams(const Params& p) {
     return "expansion_reach: must be zero or positive";
   if (!(std::isfinite(p.corridorBatchLimit) && p.corridorBatchLimit >= 0.0))
     return "corridor_batch_limit: must be zero or positive";
+  if (p.mapfStallWindow <= 0) return "mapf_stall_window: must be positive";
+  if (!(std::isfinite(p.mapfStallSpeed) && p.mapfStallSpeed >= 0.0))
+    return "mapf_stall_speed: must be zero or positive";
   if (p.maxSteps <= 0) return "max_steps: must be positive";
   if (p.stallWindow <= 0) return "stall_window: must be positive";
   if (!(std::isfinite(p.stallSpeed) && p.stallSpeed >= 0.0))

@@ -39,6 +39,12 @@ struct Params {
   double expansionReach = 1.0;       // m; near a waiting agent counts as approaching its corridor
   double corridorBatchLimit = 10.0;  // s an opposite claim may wait while a stream keeps joining
 
+  // -MAPF fallback (paper, Experiment: triggered after 250 steps without moving). An agent not
+  // at its goal whose mean speed over the window stays below the speed, next to a stalled
+  // neighbour, starts a group (docs/fallback-protocol.md).
+  int mapfStallWindow = 250;    // steps
+  double mapfStallSpeed = 0.1;  // m/s
+
   // Termination (Experiment section): success when all parked; failure on stall or step limit.
   std::int64_t maxSteps = 30000;
   int stallWindow = 1000;    // steps

@@ -5,7 +5,7 @@
 namespace corca {
 
 LocalBus::LocalBus(double width, double height, double deliveryRange)
-    : range_(deliveryRange), index_(width, height, deliveryRange) {}
+    : range_(deliveryRange), index_(width, height, deliveryRange), fallback_(deliveryRange) {}
 
 void LocalBus::publish(const AgentState& state) {
   outbox_.push_back(state);
@@ -34,6 +34,7 @@ void LocalBus::advance() {
   positions_.clear();
   for (const AgentState& s : delivered_) positions_.push_back(s.position);
   index_.rebuild(positions_);
+  fallback_.advance(delivered_);
 }
 
 void LocalBus::deliver(const Vec2& position, int self, std::vector<const AgentState*>& out) {

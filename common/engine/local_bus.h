@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "common/engine/fallback_bus.h"
 #include "common/orca/neighbour_grid.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/messages.h"
@@ -18,11 +19,16 @@ class LocalBus {
   void advance();
   void publish(const AgentState& state);
   void publish(const CorridorToken& token);
+  // Fallback messages (-MAPF variants); their delivery rules are in fallback_bus.h.
+  void publish(FallbackOutbox& outbox) { fallback_.publish(outbox); }
 
   // States delivered to the agent at `position` with id `self`, in publication order of ids.
   void deliver(const Vec2& position, int self, std::vector<const AgentState*>& out);
   // Tokens of one corridor, whoever sent them: corridor traffic is not limited by distance.
   void deliverTokens(int corridor, std::vector<CorridorToken>& out) const;
+  void deliverFallback(int self, const Vec2& position, FallbackInbox& out) const {
+    fallback_.deliver(self, position, out);
+  }
 
  private:
   double range_;
@@ -33,6 +39,7 @@ class LocalBus {
   std::vector<Vec2> positions_;
   NeighbourGrid index_;
   std::vector<int> near_;
+  FallbackBus fallback_;
 };
 
 }  // namespace corca

@@ -22,7 +22,8 @@ Simulation::Simulation(std::shared_ptr<const StaticWorld> world,
   agents_.reserve(tasks.size());
   const Behaviour behaviour = behaviourOf(world_->params.algorithm);
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    agents_.emplace_back(static_cast<std::int32_t>(i), tasks[i].goal, plan.agents[i], behaviour);
+    agents_.emplace_back(static_cast<std::int32_t>(i), tasks[i].goal, plan.agents[i], behaviour,
+                         world_->params.mapfStallWindow);
     positions_.push_back(tasks[i].start);
     velocities_.push_back(Vec2::Zero());
     decisions_[i].waypoint = tasks[i].goal;
@@ -41,6 +42,8 @@ AgentState Simulation::stateOf(std::size_t i) const {
   s.mode = decisions_[i].mode;
   s.waitingCorridor = decisions_[i].waitingCorridor;
   s.waitingDirection = decisions_[i].waitingDirection;
+  s.stalled = decisions_[i].stalled;
+  s.fallbackGroup = decisions_[i].fallbackGroup;
   return s;
 }
 
@@ -50,8 +53,16 @@ void Simulation::step() {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     bus_.deliver(positions_[i], static_cast<int>(i), inbox_.states);
     bus_.deliverTokens(agents_[i].corridorOfInterest(), inbox_.tokens);
+    bus_.deliverFallback(static_cast<int>(i), positions_[i], inbox_.fallback);
     decisions_[i] =
         agents_[i].decide(*world_, step_, SelfState{positions_[i], velocities_[i]}, inbox_);
+    if (agents_[i].fallbackSolvePending()) {
+      if (observer_) observer_->solveStarted(i);
+      agents_[i].solveFallback(*world_, step_, decisions_[i]);
+      if (observer_) observer_->solveFinished(i);
+    }
+    if (const FallbackController* f = agents_[i].fallback(); f && f->timedOut())
+      timedOutGroups_.emplace(f->timedOut()->initiator, f->timedOut()->requestStep);
   }
   const double dt = world_->params.dt;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -62,8 +73,22 @@ void Simulation::step() {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     bus_.publish(stateOf(i));
     if (decisions_[i].token) bus_.publish(*decisions_[i].token);
+    bus_.publish(decisions_[i].fallback);
   }
   monitor_.observe(step_, positions_, velocities_);
+}
+
+FallbackStats Simulation::fallbackStats() const {
+  FallbackStats s;
+  for (const Agent& a : agents_) {
+    if (const FallbackController* f = a.fallback()) {
+      s.calls += f->solves();
+      s.agents += f->solvedMembers();
+      s.failed += f->solveFailures();
+    }
+  }
+  s.failed += static_cast<std::int64_t>(timedOutGroups_.size());
+  return s;
 }
 
 }  // namespace corca

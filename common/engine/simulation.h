@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <set>
 #include <vector>
 
 #include "common/engine/local_bus.h"
@@ -15,6 +16,22 @@
 #include "common/policy/agent.h"
 
 namespace corca {
+
+// Told about every -MAPF solve as it happens, so that a caller can time solves without the core
+// reading a clock.
+class SolveObserver {
+ public:
+  virtual ~SolveObserver() = default;
+  virtual void solveStarted(std::size_t agent) = 0;
+  virtual void solveFinished(std::size_t agent) = 0;
+};
+
+// The -MAPF fallback's counts over a run (docs/fallback-protocol.md, metrics).
+struct FallbackStats {
+  std::int64_t calls = 0;   // solves, one per group, by its leader
+  std::int64_t agents = 0;  // members summed over those solves
+  std::int64_t failed = 0;  // solves that found no plan, plus groups whose deadline passed
+};
 
 class Simulation {
  public:
@@ -31,6 +48,9 @@ class Simulation {
   const std::vector<Vec2>& velocities() const { return velocities_; }
   const std::vector<Decision>& lastDecisions() const { return decisions_; }
   std::size_t agentCount() const { return agents_.size(); }
+  const std::vector<Agent>& agents() const { return agents_; }
+  FallbackStats fallbackStats() const;
+  void setSolveObserver(SolveObserver* observer) { observer_ = observer; }
 
  private:
   AgentState stateOf(std::size_t i) const;
@@ -44,6 +64,8 @@ class Simulation {
   RunMonitor monitor_;
   std::int64_t step_ = 0;
   Inbox inbox_;
+  SolveObserver* observer_ = nullptr;
+  std::set<std::pair<std::int32_t, std::int64_t>> timedOutGroups_;
 };
 
 }  // namespace corca

@@ -11,6 +11,12 @@ Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behavi
       waypoints_(plan.waypoints.empty() ? std::vector<Vec2>{goal_} : plan.waypoints),
       corridors_(id, behaviour.dependencies ? plan : AgentPlan{}) {}
 
+Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour,
+             int fallbackWindow)
+    : Agent(id, std::move(goal), plan, behaviour) {
+  if (behaviour.fallback) fallback_.emplace(fallbackWindow);
+}
+
 void Agent::selectNeighbours(const StaticWorld& world, const SelfState& self,
                              const std::vector<const AgentState*>& seen) {
   const double rangeSq = world.params.observationRange * world.params.observationRange;
@@ -96,6 +102,49 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
   return world.params.driftAlpha * towards(world, position, *driftOrigin_, true);
 }
 
+// The -MAPF fallback (docs/fallback-protocol.md). While the agent is in a group the fallback
+// sets its target; ORCA still computes the velocity, so members never run into anyone. The
+// corridor tracker keeps publishing tokens (others must still see who is inside a corridor), but
+// a member does not wait for them: the group's plan is conflict-free on the grid.
+bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const SelfState& self,
+                           const Inbox& inbox, bool parked, Decision& d) {
+  waypoints_.remaining(route_);
+  const FallbackSituation situation{id_,   step,   self.position, self.velocity.norm(),
+                                    goal_, parked, &route_,       &inbox.states};
+  const FallbackCommand cmd = fallback_->update(world, situation, inbox.fallback, d.fallback);
+  d.stalled = fallback_->stalled();
+  d.fallbackGroup = fallback_->group();
+  d.fallbackPhase = fallback_->phase();
+  using Kind = FallbackCommand::Kind;
+  if (cmd.kind == Kind::kFinished || cmd.kind == Kind::kReleased) {
+    // Back on its own route: skip what the plan carried it past, and find the way from wherever
+    // the group left it (the ORCA* variant has no repair of its own).
+    if (cmd.kind == Kind::kFinished) waypoints_.skipTowards(cmd.target);
+    waypoints_.update(world, self.position, true);
+    d.waypoint = waypoints_.current();
+    return false;
+  }
+  if (cmd.kind == Kind::kInactive) return false;
+  if (behaviour_.dependencies) {
+    selected_.clear();
+    for (const auto& [dist, s] : ranked_) selected_.push_back(s);
+    d.token = corridors_.update(world, step, self.position, parked, inbox.tokens, selected_).token;
+  }
+  walls_.clear();
+  driftOrigin_.reset();
+  d.mode = AgentMode::kMapf;
+  d.waypoint = cmd.target;
+  d.preferredVelocity =
+      cmd.kind == Kind::kMove ? towards(world, self.position, cmd.target, true) : Vec2::Zero();
+  Params orca = world.params;
+  orca.safetyMargin = std::min(orca.safetyMargin, kFallbackSafetyMargin);
+  orca.timeHorizon = std::min(orca.timeHorizon, kFallbackTimeHorizon);
+  d.velocity =
+      computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
+                          neighbours_, world.obstacles, world.grid, orca, scratch_, walls_);
+  return true;
+}
+
 Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfState& self,
                        const Inbox& inbox) {
   selectNeighbours(world, self, inbox.states);
@@ -105,6 +154,7 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
   d.waypoint = waypoints_.current();
   const double goalTolSq = world.params.goalTolerance * world.params.goalTolerance;
   const bool parked = absSq(goal_ - self.position) < goalTolSq;
+  if (fallback_ && decideFallback(world, step, self, inbox, parked, d)) return d;
 
   bool wait = false;
   if (behaviour_.dependencies) {

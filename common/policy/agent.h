@@ -12,8 +12,10 @@
 #include "common/policy/agent_plan.h"
 #include "common/policy/behaviour.h"
 #include "common/policy/corridor_tracker.h"
+#include "common/policy/fallback/fallback_controller.h"
 #include "common/policy/waypoint_follower.h"
 #include "common/protocol/corridor_token.h"
+#include "common/protocol/fallback_messages.h"
 #include "common/protocol/messages.h"
 
 namespace corca {
@@ -27,6 +29,7 @@ struct SelfState {
 struct Inbox {
   std::vector<const AgentState*> states;  // any order, any distance, self excluded
   std::vector<CorridorToken> tokens;      // for the corridor it asked about last step
+  FallbackInbox fallback;                 // -MAPF variants (docs/fallback-protocol.md)
 };
 
 struct Decision {
@@ -37,11 +40,18 @@ struct Decision {
   std::optional<CorridorToken> token;
   std::int32_t waitingCorridor = -1;
   std::int8_t waitingDirection = 0;
+  // -MAPF variants: the AgentState fields, the agent's fallback phase and its outgoing messages.
+  bool stalled = false;
+  std::int32_t fallbackGroup = -1;
+  FallbackPhase fallbackPhase = FallbackPhase::kNone;
+  FallbackOutbox fallback;
 };
 
 class Agent {
  public:
   Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour);
+  // With behaviour.fallback: the -MAPF trigger's window of `fallbackWindow` steps.
+  Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour, int fallbackWindow);
 
   std::int32_t id() const { return id_; }
   const Vec2& goal() const { return goal_; }
@@ -51,6 +61,15 @@ class Agent {
 
   Decision decide(const StaticWorld& world, std::int64_t step, const SelfState& self,
                   const Inbox& inbox);
+  // A -MAPF group leader solves its group's instance once, right after the decide() of the step
+  // its joins are in (the caller may time it); the plan goes out in the same step's decision.
+  bool fallbackSolvePending() const { return fallback_ && fallback_->solvePending(); }
+  void solveFallback(const StaticWorld& world, std::int64_t step, Decision& decision) {
+    fallback_->solve(world, step, decision.fallback);
+    decision.fallbackGroup = fallback_->group();
+    decision.fallbackPhase = fallback_->phase();
+  }
+  const FallbackController* fallback() const { return fallback_ ? &*fallback_ : nullptr; }
 
  private:
   void selectNeighbours(const StaticWorld& world, const SelfState& self,
@@ -59,6 +78,9 @@ class Agent {
   Vec2 towards(const StaticWorld& world, const Vec2& position, const Vec2& target,
                bool stopThere) const;
   Vec2 driftVelocity(const StaticWorld& world, const Vec2& position) const;
+  // The fallback's part of decide(); true when it decided the step (the agent is in a group).
+  bool decideFallback(const StaticWorld& world, std::int64_t step, const SelfState& self,
+                      const Inbox& inbox, bool parked, Decision& d);
 
   std::int32_t id_;
   Vec2 goal_;
@@ -66,7 +88,9 @@ class Agent {
   WaypointFollower waypoints_;
   CorridorTracker corridors_;
   std::optional<Vec2> driftOrigin_;
-  std::vector<ObstacleSegment> walls_;  // temporary walls (a corridor mouth while waiting)
+  std::vector<ObstacleSegment> walls_;          // temporary walls (a corridor mouth while waiting)
+  std::optional<FallbackController> fallback_;  // -MAPF variants only
+  std::vector<Vec2> route_;                     // scratch: the waypoints ahead
 
   OrcaScratch scratch_;
   std::vector<std::pair<double, const AgentState*>> ranked_;  // selected neighbours, nearest first

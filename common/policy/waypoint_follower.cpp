@@ -32,6 +32,19 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   if (!lineOfSight(world.grid, position, current(), world.params.radius)) repair(world, position);
 }
 
+void WaypointFollower::skipTowards(const Vec2& point) {
+  std::size_t best = next_;
+  double bestSq = absSq(waypoints_[next_] - point);
+  for (std::size_t j = next_ + 1; j < waypoints_.size(); ++j) {
+    const double d = distSqPointSegment(waypoints_[j - 1], waypoints_[j], point);
+    if (d < bestSq) {
+      bestSq = d;
+      best = j;
+    }
+  }
+  next_ = best;
+}
+
 void WaypointFollower::repair(const StaticWorld& world, const Vec2& position) {
   const Grid& grid = world.grid;
   const Cell from = grid.cellAt(position);

@@ -20,6 +20,13 @@ class WaypointFollower {
   const Vec2& goal() const { return waypoints_.back(); }
   bool onFinalLeg() const { return next_ + 1 == waypoints_.size(); }
   std::size_t repairs() const { return repairs_; }
+  // The waypoints still ahead, the current one first (what a -MAPF fallback join reports).
+  void remaining(std::vector<Vec2>& out) const {
+    out.assign(waypoints_.begin() + static_cast<std::ptrdiff_t>(next_), waypoints_.end());
+  }
+  // After a fallback moved the agent to `point` on its route: aim at the end of the route leg
+  // nearest to `point`, so the agent does not go back for waypoints it has passed.
+  void skipTowards(const Vec2& point);
 
  private:
   void repair(const StaticWorld& world, const Vec2& position);

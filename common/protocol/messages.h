@@ -29,6 +29,10 @@ struct AgentState {
   // close treat this agent's position as part of the corridor (the paper's temporary expansion).
   std::int32_t waitingCorridor = -1;
   std::int8_t waitingDirection = 0;
+  // -MAPF variants only (docs/fallback-protocol.md): mean speed below the trigger threshold over
+  // the trigger window, and the initiator of the fallback group the agent is in (-1: none).
+  bool stalled = false;
+  std::int32_t fallbackGroup = -1;
 };
 
 }  // namespace corca

@@ -37,6 +37,10 @@ void ParamFlags::addTo(CLI::App& app) {
                  "Near a waiting agent counts as approaching, m (1)");
   app.add_option("--corridor-batch-limit", corridorBatchLimit_,
                  "Longest wait, s, of an opposite claim while a stream keeps joining (10)");
+  app.add_option("--mapf-stall-window", mapfStallWindow_,
+                 "-MAPF: steps of low mean speed that trigger the fallback (250)");
+  app.add_option("--mapf-stall-speed", mapfStallSpeed_,
+                 "-MAPF: mean speed, m/s, below which an agent counts as stalled (0.1)");
 }
 
 Params ParamFlags::resolve() const {
@@ -70,6 +74,8 @@ Params ParamFlags::resolve() const {
   if (driftAlpha_) flags.set_drift_alpha(*driftAlpha_);
   if (expansionReach_) flags.set_expansion_reach(*expansionReach_);
   if (corridorBatchLimit_) flags.set_corridor_batch_limit(*corridorBatchLimit_);
+  if (mapfStallWindow_) flags.set_mapf_stall_window(*mapfStallWindow_);
+  if (mapfStallSpeed_) flags.set_mapf_stall_speed(*mapfStallSpeed_);
   try {
     p = io::applyConfig(flags, p, "command line");
   } catch (const InputError& e) {
@@ -77,11 +83,6 @@ Params ParamFlags::resolve() const {
     std::string field = e.message().substr(0, e.message().find(':'));
     std::replace(field.begin(), field.end(), '_', '-');
     throw UsageError("--" + field + e.message().substr(field.size()));
-  }
-  if (p.algorithm == Algorithm::kOrcaMapf || p.algorithm == Algorithm::kCorcaMapf) {
-    throw UsageError(
-        std::string("--algo ") + algorithmName(p.algorithm) +
-        ": the MAPF fallback is not implemented yet (use orca, corca, lns-orca or corca-nodrift)");
   }
   return p;
 }

@@ -22,8 +22,8 @@ class ParamFlags {
   std::optional<std::string> algo_;
   std::optional<double> radius_, safetyMargin_, maxSpeed_, dt_, observationRange_, timeHorizon_,
       timeHorizonObst_, obstacleRange_, goalTolerance_, waypointTolerance_, stallSpeed_, cellSize_,
-      corridorApproach_, driftAlpha_, expansionReach_, corridorBatchLimit_;
-  std::optional<int> maxNeighbours_, stallWindow_;
+      corridorApproach_, driftAlpha_, expansionReach_, corridorBatchLimit_, mapfStallSpeed_;
+  std::optional<int> maxNeighbours_, stallWindow_, mapfStallWindow_;
   std::optional<std::int64_t> maxSteps_;
   std::optional<std::uint32_t> seed_;
 };

@@ -83,6 +83,15 @@ class FrameEncoder {
     f.set_modes(modes);
     f.set_token_status(tokenStatus);
     f.set_token_direction(tokenDirection);
+    if (sim.agentCount() > 0 && sim.agents().front().fallback()) {
+      std::string phases;
+      for (std::size_t i = 0; i < sim.agentCount(); ++i) {
+        const FallbackController& fb = *sim.agents()[i].fallback();
+        phases.push_back(static_cast<char>(fb.phase()));
+        f.add_fallback_group(fb.group());
+      }
+      f.set_fallback_phase(phases);
+    }
     return f;
   }
 
@@ -97,6 +106,18 @@ class FrameEncoder {
   };
   std::vector<Snapshot> last_;
   bool first_ = true;
+};
+
+// Wall clock around every -MAPF solve: the core itself never reads a clock.
+class SolveTimer : public SolveObserver {
+ public:
+  void solveStarted(std::size_t) override { start_ = Clock::now(); }
+  void solveFinished(std::size_t) override { seconds_ += secondsSince(start_); }
+  double seconds() const { return seconds_; }
+
+ private:
+  Clock::time_point start_;
+  double seconds_ = 0.0;
 };
 
 }  // namespace
@@ -145,6 +166,8 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
   const FleetPlan plan = planInstance(*world, instance, options.plan ? &*options.plan : nullptr);
   Simulation sim(world, instance.scenario.agents, plan);
   const double planSeconds = secondsSince(planStart);
+  SolveTimer solveTimer;
+  sim.setSolveObserver(&solveTimer);
 
   std::optional<io::RecordWriter> record;
   FrameEncoder encoder;
@@ -175,6 +198,13 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
   result.set_wall_s(wall);
   result.set_step_ms_mean(sim.steps() > 0 ? 1e3 * wall / static_cast<double>(sim.steps()) : 0.0);
   result.set_step_ms_max(1e3 * stepMax);
+  if (behaviourOf(params.algorithm).fallback) {
+    const FallbackStats fb = sim.fallbackStats();
+    result.set_mapf_calls(static_cast<std::int32_t>(fb.calls));
+    result.set_mapf_agents(static_cast<std::int32_t>(fb.agents));
+    result.set_mapf_solve_ms(1e3 * solveTimer.seconds());
+    result.set_mapf_failed(static_cast<std::int32_t>(fb.failed));
+  }
   return result;
 }
 

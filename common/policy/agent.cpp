@@ -109,8 +109,8 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
 bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const SelfState& self,
                            const Inbox& inbox, bool parked, Decision& d) {
   waypoints_.remaining(route_);
-  const FallbackSituation situation{id_,   step,   self.position, self.velocity.norm(),
-                                    goal_, parked, &route_,       &inbox.states};
+  const FallbackSituation situation{id_,    step,    self.position, self.velocity.norm(), goal_,
+                                    parked, &route_, &inbox.states, waitedLastStep_};
   const FallbackCommand cmd = fallback_->update(world, situation, inbox.fallback, d.fallback);
   d.stalled = fallback_->stalled();
   d.fallbackGroup = fallback_->group();
@@ -154,7 +154,10 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
   d.waypoint = waypoints_.current();
   const double goalTolSq = world.params.goalTolerance * world.params.goalTolerance;
   const bool parked = absSq(goal_ - self.position) < goalTolSq;
-  if (fallback_ && decideFallback(world, step, self, inbox, parked, d)) return d;
+  if (fallback_ && decideFallback(world, step, self, inbox, parked, d)) {
+    waitedLastStep_ = false;
+    return d;
+  }
 
   bool wait = false;
   if (behaviour_.dependencies) {
@@ -174,6 +177,7 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
     }
   }
 
+  waitedLastStep_ = wait;
   if (wait) {
     if (!driftOrigin_) driftOrigin_ = self.position;
     d.mode = AgentMode::kDrift;

@@ -91,6 +91,7 @@ class Agent {
   std::vector<ObstacleSegment> walls_;          // temporary walls (a corridor mouth while waiting)
   std::optional<FallbackController> fallback_;  // -MAPF variants only
   std::vector<Vec2> route_;                     // scratch: the waypoints ahead
+  bool waitedLastStep_ = false;                 // for the fallback: waiting for a corridor
 
   OrcaScratch scratch_;
   std::vector<std::pair<double, const AgentState*>> ranked_;  // selected neighbours, nearest first

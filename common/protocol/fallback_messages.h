@@ -10,6 +10,7 @@
 // Plain structs of integers and vectors so that they mirror one to one into DDS IDL.
 #pragma once
 
+#include <compare>
 #include <cstdint>
 #include <vector>
 
@@ -22,7 +23,11 @@ namespace corca {
 struct FallbackGroupKey {
   std::int32_t initiator = -1;  // also the group's leader: it solves the instance
   std::int64_t requestStep = -1;
-  auto operator<=>(const FallbackGroupKey&) const = default;
+  friend bool operator==(const FallbackGroupKey&, const FallbackGroupKey&) = default;
+  friend std::strong_ordering operator<=>(const FallbackGroupKey& a, const FallbackGroupKey& b) {
+    if (const auto c = a.requestStep <=> b.requestStep; c != 0) return c;
+    return a.initiator <=> b.initiator;
+  }
 };
 
 // Range-delivered. "Join my group": sent by an initiator (hop 0) and relayed once by every agent

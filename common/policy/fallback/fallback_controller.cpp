@@ -43,6 +43,14 @@ bool stalledNeighbour(const FallbackSituation& self) {
   return false;
 }
 
+// A neighbour waiting for a corridor (C-ORCA*): the crowd around it is queueing by the token
+// protocol, which lets the earliest claim through; a fallback there would only fight it.
+bool queueingNeighbour(const FallbackSituation& self) {
+  for (const AgentState* s : *self.seen)
+    if (s->mode == AgentMode::kDrift) return true;
+  return false;
+}
+
 }  // namespace
 
 void FallbackController::join(const Grid& map, const FallbackSituation& self,
@@ -99,14 +107,17 @@ FallbackCommand FallbackController::update(const StaticWorld& world, const Fallb
   switch (phase_) {
     case FallbackPhase::kNone: {
       meter_.add(self.speed);
-      stalled_ = meter_.stalled(params.mapfStallSpeed);
+      // Waiting for a corridor is C-ORCA*'s own remedy, not a deadlock: such an agent is not
+      // stalled, and a crowd next to one is queueing behind it (queueingNeighbour).
+      stalled_ = !self.waiting && meter_.stalled(params.mapfStallSpeed);
       if (const FallbackRequest* r = earliestRequest(inbox, self.id)) {
         stalled_ = false;
         join(world.grid, self, *r, out);
         return hold;
       }
       // Parked agents never start a group: only agents still on their way are deadlocked.
-      if (self.parked || !stalled_ || !stalledNeighbour(self)) return FallbackCommand{};
+      if (self.parked || !stalled_ || !stalledNeighbour(self) || queueingNeighbour(self))
+        return FallbackCommand{};
       stalled_ = false;
       phase_ = FallbackPhase::kCollecting;
       group_ = FallbackGroupKey{self.id, self.step};

@@ -50,6 +50,9 @@ struct FallbackSituation {
   bool parked = false;
   const std::vector<Vec2>* route = nullptr;              // current waypoint first, goal last
   const std::vector<const AgentState*>* seen = nullptr;  // states delivered this step
+  // Waited for a corridor last step (C-ORCA*'s dependencies): holding back by the token protocol
+  // is the proactive waiting C-ORCA* is made of, not a deadlock.
+  bool waiting = false;
 };
 
 struct FallbackCommand {

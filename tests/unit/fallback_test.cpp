@@ -1,0 +1,445 @@
+// Unit tests of the -MAPF fallback's parts (docs/fallback-protocol.md): trigger, group formation
+// and meeting requests, window and local goals, start assignment, plan progress, timeouts, and
+// the bus's two delivery rules.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "common/engine/fallback_bus.h"
+#include "common/policy/fallback/fallback_controller.h"
+#include "common/policy/fallback/fallback_window.h"
+#include "common/policy/fallback/plan_progress.h"
+#include "common/policy/fallback/start_assignment.h"
+#include "tests/unit/test_grids.h"
+
+namespace corca {
+namespace {
+
+Grid openGrid(int w, int h) {
+  return test::gridFromRows(std::vector<std::string>(h, std::string(w, '.')));
+}
+
+// Drives one controller by hand: its own state, the states it sees and its inbox.
+struct Driver {
+  StaticWorld world;
+  FallbackController controller;
+  std::vector<Vec2> route;
+  std::vector<AgentState> neighbours;
+  std::vector<const AgentState*> seen;
+  FallbackSituation self;
+  explicit Driver(int window = 5)
+      : world(openGrid(12, 12),
+              [&] {
+                Params p;
+                p.mapfStallWindow = window;
+                return p;
+              }()),
+        controller(window) {
+    self.id = 5;
+    self.position = Vec2(5.5, 5.5);
+    self.goal = Vec2(10.5, 5.5);
+    route = {Vec2(10.5, 5.5)};
+  }
+  FallbackCommand step(std::int64_t k, const FallbackInbox& inbox, FallbackOutbox& out) {
+    seen.clear();
+    for (const AgentState& s : neighbours) seen.push_back(&s);
+    self.step = k;
+    self.route = &route;
+    self.seen = &seen;
+    return controller.update(world, self, inbox, out);
+  }
+  // Steps with an empty inbox until the window is full; returns the last outbox.
+  FallbackOutbox stallFor(int steps, std::int64_t from = 0) {
+    FallbackOutbox out;
+    for (int k = 0; k < steps; ++k) {
+      out = FallbackOutbox{};
+      step(from + k, FallbackInbox{}, out);
+    }
+    return out;
+  }
+};
+
+AgentState stalledNeighbour(std::int32_t id, Vec2 at) {
+  AgentState s;
+  s.id = id;
+  s.position = at;
+  s.stalled = true;
+  return s;
+}
+
+TEST(StallMeter, StalledOnlyOnceAFullWindowIsSlowAndAgainAfterReset) {
+  StallMeter m(3);
+  m.add(0.0);
+  m.add(0.0);
+  EXPECT_FALSE(m.stalled(0.1));
+  m.add(0.0);
+  EXPECT_TRUE(m.stalled(0.1));
+  m.add(1.0);  // mean 1/3 over the last three
+  EXPECT_FALSE(m.stalled(0.1));
+  m.reset();
+  m.add(0.0);
+  EXPECT_FALSE(m.stalled(0.1));
+}
+
+TEST(FallbackTrigger, StalledAgentNextToAStalledNeighbourSendsARequest) {
+  Driver d;
+  d.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  const FallbackOutbox out = d.stallFor(5);
+  ASSERT_EQ(out.requests.size(), 1u);
+  EXPECT_EQ(out.requests[0].group, (FallbackGroupKey{5, 4}));
+  EXPECT_EQ(out.requests[0].hop, 0);
+  EXPECT_EQ(d.controller.phase(), FallbackPhase::kCollecting);
+}
+
+TEST(FallbackTrigger, ParkedAgentsNeverStartOne) {
+  Driver d;
+  d.self.parked = true;
+  d.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  const FallbackOutbox out = d.stallFor(20);
+  EXPECT_TRUE(out.requests.empty());
+  EXPECT_EQ(d.controller.phase(), FallbackPhase::kNone);
+}
+
+TEST(FallbackTrigger, NoStalledNeighbourOrAMovingAgentStartsNothing) {
+  Driver alone;
+  alone.neighbours = {AgentState{}};  // seen, not stalled
+  EXPECT_TRUE(alone.stallFor(20).requests.empty());
+  Driver moving;
+  moving.self.speed = 0.5;
+  moving.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  EXPECT_TRUE(moving.stallFor(20).requests.empty());
+  Driver grouped;  // a neighbour already in a group does not count
+  grouped.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  grouped.neighbours[0].fallbackGroup = 3;
+  EXPECT_TRUE(grouped.stallFor(20).requests.empty());
+}
+
+TEST(FallbackGroup, ANeighbourJoinsAndRelaysOnce) {
+  Driver d;
+  const FallbackRequest direct{2, FallbackGroupKey{2, 10}, 0};
+  FallbackInbox in;
+  in.requests = {&direct};
+  FallbackOutbox out;
+  EXPECT_EQ(d.step(11, in, out).kind, FallbackCommand::Kind::kHold);
+  ASSERT_EQ(out.joins.size(), 1u);
+  EXPECT_EQ(out.joins[0].recipients, std::vector<std::int32_t>{2});
+  EXPECT_EQ(out.joins[0].route, d.route);
+  ASSERT_EQ(out.requests.size(), 1u);
+  EXPECT_EQ(out.requests[0].hop, 1);
+  EXPECT_EQ(out.requests[0].group, direct.group);
+
+  Driver far;  // heard only the relay: joins, passes nothing on
+  const FallbackRequest relay{3, FallbackGroupKey{2, 10}, 1};
+  in.requests = {&relay};
+  out = FallbackOutbox{};
+  far.step(12, in, out);
+  EXPECT_EQ(out.joins.size(), 1u);
+  EXPECT_TRUE(out.requests.empty());
+}
+
+TEST(FallbackGroup, MeetingRequestsGoToTheEarlierThenLowerInitiator) {
+  Driver d;
+  const FallbackRequest a{9, FallbackGroupKey{9, 10}, 0};
+  const FallbackRequest b{4, FallbackGroupKey{4, 10}, 0};
+  const FallbackRequest c{1, FallbackGroupKey{1, 11}, 0};
+  FallbackInbox in;
+  in.requests = {&a, &b, &c};
+  FallbackOutbox out;
+  d.step(12, in, out);
+  ASSERT_EQ(out.joins.size(), 1u);
+  EXPECT_EQ(out.joins[0].group, b.group);
+  // Once in a group, later requests are ignored: one group at a time.
+  out = FallbackOutbox{};
+  const FallbackRequest e{0, FallbackGroupKey{0, 5}, 0};
+  in.requests = {&e};
+  d.step(13, in, out);
+  EXPECT_TRUE(out.joins.empty());
+  EXPECT_EQ(d.controller.group(), 4);
+}
+
+TEST(FallbackGroup, AnInitiatorYieldsToAnEarlierGroupAndReleasesItsJoiners) {
+  Driver d;
+  d.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  d.stallFor(5);  // request {5, 4}
+  ASSERT_EQ(d.controller.phase(), FallbackPhase::kCollecting);
+  FallbackJoin mine;
+  mine.sender = 7;
+  mine.group = FallbackGroupKey{5, 4};
+  const FallbackRequest lower{2, FallbackGroupKey{2, 4}, 0};
+  FallbackInbox in;
+  in.joins = {&mine};
+  in.requests = {&lower};
+  FallbackOutbox out;
+  d.step(5, in, out);
+  EXPECT_EQ(d.controller.group(), 2);
+  ASSERT_EQ(out.joins.size(), 1u);
+  EXPECT_EQ(out.joins[0].recipients, std::vector<std::int32_t>{2});
+  // When its own solve would have been due, its joiner gets a release.
+  out = FallbackOutbox{};
+  d.step(6, FallbackInbox{}, out);
+  EXPECT_TRUE(out.plans.empty());
+  d.step(7, FallbackInbox{}, out);
+  ASSERT_EQ(out.plans.size(), 1u);
+  EXPECT_FALSE(out.plans[0].solved);
+  EXPECT_EQ(out.plans[0].recipients, std::vector<std::int32_t>{7});
+  EXPECT_FALSE(d.controller.solvePending());
+}
+
+TEST(FallbackGroup, ALaterRequestDoesNotMakeAnInitiatorYield) {
+  Driver d;
+  d.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  d.stallFor(5);  // request {5, 4}
+  const FallbackRequest later{2, FallbackGroupKey{2, 5}, 0};
+  FallbackInbox in;
+  in.requests = {&later};
+  FallbackOutbox out;
+  d.step(5, in, out);
+  EXPECT_EQ(d.controller.phase(), FallbackPhase::kCollecting);
+  EXPECT_EQ(d.controller.group(), 5);
+}
+
+TEST(FallbackGroup, OnlyTheInitiatorSolvesAndItsMembersGetThePlan) {
+  Driver leader;
+  leader.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  leader.stallFor(5);  // request {5, 4}
+  FallbackJoin j;
+  j.sender = 7;
+  j.group = FallbackGroupKey{5, 4};
+  j.position = Vec2(6.5, 5.5);
+  j.goal = Vec2(1.5, 5.5);
+  j.route = {Vec2(1.5, 5.5)};
+  FallbackInbox in;
+  in.joins = {&j};
+  FallbackOutbox out;
+  leader.step(6, in, out);
+  EXPECT_FALSE(leader.controller.solvePending());
+  leader.step(7, FallbackInbox{}, out);
+  ASSERT_TRUE(leader.controller.solvePending());
+  out = FallbackOutbox{};
+  leader.controller.solve(leader.world, 7, out);
+  EXPECT_EQ(leader.controller.solves(), 1);
+  EXPECT_EQ(leader.controller.solvedMembers(), 2);
+  ASSERT_EQ(out.plans.size(), 1u);
+  const FallbackPlan plan = out.plans[0];
+  EXPECT_TRUE(plan.solved);
+  EXPECT_EQ(plan.recipients, std::vector<std::int32_t>{7});
+  ASSERT_EQ(plan.paths.size(), 2u);
+  EXPECT_EQ(leader.controller.phase(), FallbackPhase::kExecuting);
+
+  // The member executes the plan it was sent; it never solves anything itself.
+  Driver member;
+  member.self.id = 7;
+  member.self.position = j.position;
+  const FallbackRequest r{5, j.group, 0};
+  in = FallbackInbox{};
+  in.requests = {&r};
+  out = FallbackOutbox{};
+  member.step(5, in, out);
+  in = FallbackInbox{};
+  in.plans = {&plan};
+  out = FallbackOutbox{};
+  member.step(8, in, out);
+  EXPECT_EQ(member.controller.phase(), FallbackPhase::kExecuting);
+  EXPECT_FALSE(member.controller.solvePending());
+  EXPECT_EQ(member.controller.solves(), 0);
+  ASSERT_EQ(out.progress.size(), 1u);
+  EXPECT_EQ(out.progress[0].recipients, std::vector<std::int32_t>{5});
+}
+
+TEST(FallbackTimeout, AJoinerWithoutAPlanReturnsToNormal) {
+  Driver d;
+  const FallbackRequest r{2, FallbackGroupKey{2, 10}, 0};
+  FallbackInbox in;
+  in.requests = {&r};
+  FallbackOutbox out;
+  d.step(11, in, out);
+  FallbackCommand c;
+  std::int64_t k = 12;
+  for (; k < 40 && c.kind != FallbackCommand::Kind::kReleased; ++k)
+    c = d.step(k, FallbackInbox{}, out);
+  EXPECT_EQ(c.kind, FallbackCommand::Kind::kReleased);
+  EXPECT_EQ(k - 1, 10 + kFallbackCollectSteps + kFallbackJoinGrace + 1);
+}
+
+TEST(FallbackTimeout, AStuckPlanDissolvesAndTheAgentCanTriggerAgain) {
+  Driver d;
+  // A plan in which this agent must wait for agent 9, who never reports progress.
+  FallbackPlan plan;
+  plan.group = FallbackGroupKey{9, 0};
+  plan.solved = true;
+  plan.deadline = 100000;
+  const Grid& g = d.world.grid;
+  plan.paths = {MemberPath{9, {g.index({6, 5}), g.index({7, 5})}},
+                MemberPath{5, {g.index({5, 5}), g.index({6, 5})}}};
+  const FallbackRequest r{9, plan.group, 0};
+  FallbackInbox in;
+  in.requests = {&r};
+  FallbackOutbox out;
+  d.step(1, in, out);
+  in = FallbackInbox{};
+  in.plans = {&plan};
+  d.step(4, in, out);
+  ASSERT_EQ(d.controller.phase(), FallbackPhase::kExecuting);
+  FallbackCommand c;
+  std::int64_t k = 5;
+  for (; k < 1000 && c.kind != FallbackCommand::Kind::kReleased; ++k)
+    c = d.step(k, FallbackInbox{}, out);
+  EXPECT_EQ(c.kind, FallbackCommand::Kind::kReleased);
+  ASSERT_TRUE(d.controller.timedOut());
+  EXPECT_EQ(*d.controller.timedOut(), plan.group);
+  EXPECT_LE(k, 4 + kFallbackIdleSteps + 3);
+  // A fresh window must fill before it may start a group again; then it does.
+  d.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  out = FallbackOutbox{};
+  d.step(k, FallbackInbox{}, out);
+  EXPECT_TRUE(out.requests.empty());
+  out = d.stallFor(4, k + 1);
+  EXPECT_EQ(out.requests.size(), 1u);
+}
+
+TEST(PlanProgress, EnteringACellWaitsUntilItsEarlierVisitorHasMovedOn) {
+  FallbackPlan plan;
+  // Agent 1 leaves cell 11 for 12; agent 2 follows it from 10 into 11.
+  plan.paths = {MemberPath{1, {11, 12}}, MemberPath{2, {10, 11}}};
+  PlanProgress p(plan, 1);
+  p.reach(0);
+  EXPECT_FALSE(p.mayEnter(1));
+  p.heard(1, 0);
+  EXPECT_FALSE(p.mayEnter(1));
+  EXPECT_TRUE(p.heard(1, 1));
+  EXPECT_TRUE(p.mayEnter(1));
+  EXPECT_FALSE(p.heard(1, 0));  // progress never goes back
+  PlanProgress first(plan, 0);  // nobody was in 12 before agent 1
+  first.reach(0);
+  EXPECT_TRUE(first.mayEnter(1));
+}
+
+TEST(FallbackWindow, BoundingBoxPlusMarginClippedToTheMap) {
+  const Grid g = openGrid(20, 10);
+  const FallbackWindow w = windowAround(g, {{4, 2}, {8, 5}}, 3);
+  EXPECT_EQ(w.lo, (Cell{1, 0}));
+  EXPECT_EQ(w.hi, (Cell{11, 8}));
+  const WindowGrid inst = windowGrid(g, w, {{5, 5}});
+  EXPECT_EQ(inst.origin, (Cell{0, 0}));
+  EXPECT_EQ(inst.grid.width(), 13);
+  EXPECT_TRUE(inst.grid.blocked(inst.toLocal({5, 5})));
+  EXPECT_FALSE(inst.grid.blocked(inst.toLocal({6, 5})));
+}
+
+TEST(FallbackWindow, LocalGoalIsWhereTheRouteLeavesTheWindowOrTheGoal) {
+  const Grid g = openGrid(20, 10);
+  const FallbackWindow w{{5, 2}, {9, 6}};
+  EXPECT_EQ(routeExit(g, w, Vec2(6.5, 4.5), {Vec2(8.5, 4.5), Vec2(8.5, 9.5)}), (Cell{8, 7}));
+  EXPECT_EQ(routeExit(g, w, Vec2(6.5, 4.5), {Vec2(7.5, 3.5)}), (Cell{7, 3}));
+}
+
+TEST(FallbackWindow, LocalGoalsAreDistinctFreeAndReachable) {
+  // The right part of the window is cut off by a wall; a desired cell there is moved back.
+  const Grid g = test::gridFromRows({
+      "..........",
+      "......@...",
+      "......@...",
+      "......@...",
+      "..........",
+  });
+  const FallbackWindow w{{1, 1}, {8, 3}};
+  WindowGrid inst = windowGrid(g, w, {{6, 0}, {6, 4}});
+  const std::vector<Cell> starts = {inst.toLocal({2, 2}), inst.toLocal({3, 2}),
+                                    inst.toLocal({4, 2})};
+  const auto goals = distinctGoals(inst, {{5, 2}, {5, 2}, {8, 2}}, starts, {0, 1, 2});
+  ASSERT_TRUE(goals);
+  EXPECT_EQ((*goals)[0], (Cell{5, 2}));
+  EXPECT_NE((*goals)[1], (*goals)[0]);
+  EXPECT_NE((*goals)[2], (*goals)[0]);
+  EXPECT_NE((*goals)[2], (*goals)[1]);
+  for (const Cell& c : *goals) EXPECT_LT(c.x, 6);  // the cut-off side is out of reach
+}
+
+TEST(StartAssignment, HungarianFindsTheCheapestAssignment) {
+  // Greedy row by row would take column 0 for row 0 (cost 1) and pay 10 for row 1.
+  const std::vector<double> cost = {1, 2,  3,  //
+                                    1, 10, 10};
+  EXPECT_EQ(minCostAssignment(cost, 2, 3), (std::vector<int>{1, 0}));
+}
+
+bool segmentsCross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const auto side = [](Vec2 p, Vec2 q, Vec2 r) {
+    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+  };
+  return side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
+}
+
+TEST(StartAssignment, OneToOneWithoutLegsThatCross) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coord(2.0, 6.0);
+  const Grid g = openGrid(8, 8);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<Vec2> pos;
+    while (pos.size() < 8) {
+      const Vec2 p(coord(rng), coord(rng));
+      bool apart = true;
+      for (const Vec2& q : pos) apart = apart && (p - q).norm() >= 0.8;
+      if (apart) pos.push_back(p);
+    }
+    const auto cells = assignStartCells(g, pos);
+    ASSERT_TRUE(cells) << trial;
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+      EXPECT_LE(std::abs((*cells)[i].x - g.cellAt(pos[i]).x), 1);
+      for (std::size_t j = i + 1; j < pos.size(); ++j) {
+        EXPECT_NE((*cells)[i], (*cells)[j]);
+        EXPECT_FALSE(segmentsCross(pos[i], g.centre((*cells)[i]), pos[j], g.centre((*cells)[j])))
+            << "trial " << trial << " members " << i << " and " << j;
+      }
+    }
+  }
+}
+
+TEST(StartAssignment, NoAssignmentWhenThereAreTooFewCells) {
+  const Grid g = test::gridFromRows({"@@@", "@.@", "@@@"});
+  EXPECT_FALSE(assignStartCells(g, {Vec2(1.4, 1.5), Vec2(1.6, 1.5)}));
+}
+
+TEST(FallbackBus, RequestsByRangeFromTheSendersPublishedPositionOthersByAddress) {
+  FallbackBus bus(3.0);
+  FallbackOutbox a, b;
+  a.requests.push_back(FallbackRequest{4, FallbackGroupKey{4, 0}, 0});
+  a.plans.push_back(FallbackPlan{});
+  a.plans[0].sender = 4;
+  a.plans[0].recipients = {1, 9, 9};
+  b.joins.push_back(FallbackJoin{});
+  b.joins[0].sender = 2;
+  b.joins[0].recipients = {9};
+  b.joins[0].position = Vec2(1, 0);
+  b.joins.push_back(b.joins[0]);
+  b.joins[1].position = Vec2(2, 0);
+  FallbackOutbox c;
+  c.joins.push_back(FallbackJoin{});
+  c.joins[0].sender = 1;
+  c.joins[0].recipients = {9};
+  bus.publish(a);
+  bus.publish(b);
+  bus.publish(c);
+  std::vector<AgentState> states(3);
+  states[0].id = 4;
+  states[0].position = Vec2(10, 10);
+  bus.advance(states);
+  FallbackInbox in;
+  bus.deliver(1, Vec2(12.9, 10), in);  // 2.9 m from the sender: in range
+  EXPECT_EQ(in.requests.size(), 1u);
+  EXPECT_EQ(in.plans.size(), 1u);
+  bus.deliver(9, Vec2(13.0, 10), in);  // exactly 3 m: out of range (strict), addressed still
+  EXPECT_TRUE(in.requests.empty());
+  ASSERT_EQ(in.plans.size(), 1u);  // listed twice, delivered once
+  ASSERT_EQ(in.joins.size(), 3u);  // by sender id, then message order
+  EXPECT_EQ(in.joins[0]->sender, 1);
+  EXPECT_EQ(in.joins[1]->position.x(), 1.0);
+  EXPECT_EQ(in.joins[2]->position.x(), 2.0);
+  bus.deliver(4, Vec2(10, 10), in);  // the sender itself hears nothing
+  EXPECT_TRUE(in.requests.empty());
+  bus.advance({});  // delivered once only
+  bus.deliver(9, Vec2(13.0, 10), in);
+  EXPECT_TRUE(in.joins.empty());
+}
+
+}  // namespace
+}  // namespace corca

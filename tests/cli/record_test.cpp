@@ -66,6 +66,29 @@ TEST(Record, RunRecordReadsBackThroughInspectAndRender) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Record, MapfRecordShowsFallbackPhaseAndGroup) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("corca-record-mapf-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string rec = (dir / "gap.rec").string();
+  const Output r =
+      run("run --map data/maps/gap-64-64.map --scen data/scens/gap/gap-64-64-1.scen --agents 50 "
+          "--algo orca-mapf --max-steps 2000 --record " +
+          rec);
+  ASSERT_EQ(r.code, 0) << r.text;
+  // Some frame has members executing a plan; the last frame has the columns at least.
+  const Output last = run("inspect " + rec);
+  ASSERT_EQ(last.code, 0) << last.text;
+  EXPECT_NE(last.text.find("fb_phase"), std::string::npos) << last.text;
+  bool executing = false;
+  for (int frame = 300; frame <= 2000 && !executing; frame += 100)
+    executing =
+        run("inspect " + rec + " --frame " + std::to_string(frame)).text.find(" execute ") !=
+        std::string::npos;
+  EXPECT_TRUE(executing);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Record, ForeignFileIsAnInputError) {
   const Output r = run("inspect data/maps/gap-64-64.map");
   EXPECT_EQ(r.code, 3) << r.text;

@@ -341,6 +341,36 @@ TEST(Run, JsonResultOnRealBenchmark) {
   EXPECT_TRUE(contains(json, "\"max_speed\":1")) << json;
 }
 
+TEST(RunErrors, FlagBadMapfStallWindow) {
+  const Result r =
+      runCorca(runArgs(kTinyMap, kTinyScen, 1, "--algo orca-mapf --mapf-stall-window 0"));
+  expectUsageError(r, {"--mapf-stall-window", "positive"});
+}
+
+// The -MAPF variants run (they were a usage error before the fallback existed) and report the
+// fallback's metrics; on a gap that plain ORCA* cannot pass with 50 agents the fallback solves.
+TEST(Run, OrcaMapfReportsFallbackMetrics) {
+  const Result r = runCorca(
+      "run --map data/maps/gap-64-64.map --scen data/scens/gap/gap-64-64-1.scen --agents 50 "
+      "--algo orca-mapf --json");
+  ASSERT_EQ(r.code, kExitOk) << r.describe();
+  EXPECT_TRUE(contains(r.out, "\"algo\":\"orca-mapf\"")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\"success\":true")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\"mapf_calls\":")) << r.out;
+  EXPECT_FALSE(contains(r.out, "\"mapf_calls\":0,")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\"mapf_solve_ms\":")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\"mapf_stall_window\":250")) << r.out;
+}
+
+TEST(Run, CorcaMapfRuns) {
+  const Result r = runCorca(
+      "run --map data/maps/random-64-64-10.map --scen data/scens/random-64-64-10-random-1.scen "
+      "--agents 10 --algo corca-mapf --json");
+  ASSERT_EQ(r.code, kExitOk) << r.describe();
+  EXPECT_TRUE(contains(r.out, "\"algo\":\"corca-mapf\"")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\"success\":true")) << r.out;
+}
+
 TEST(Run, ConfigFileAndFlagsAreEchoedFlagsWin) {
   // The file sets radius, max_speed and seed; --max-speed overrides the file, --dt adds to it.
   const Result r = runCorca(

@@ -38,17 +38,27 @@ Command addInspectCommand(CLI::App& parent) {
       throw InputError(*record, 0, "no frame at or before step " + std::to_string(*frame));
     std::printf("%s %s step %lld\n", header.map().c_str(), header.algo().c_str(),
                 static_cast<long long>(shown.step()));
-    std::printf("%5s %9s %9s %7s %9s %9s %8s %7s %4s %10s\n", "agent", "x", "y", "mode", "wp_x",
+    // -MAPF records also carry each agent's fallback phase and group (docs/fallback-protocol.md).
+    const bool fallback = header.agents() > 0 && shown.fallback_group_size() == header.agents() &&
+                          static_cast<int>(shown.fallback_phase().size()) == header.agents();
+    std::printf("%5s %9s %9s %7s %9s %9s %8s %7s %4s %10s", "agent", "x", "y", "mode", "wp_x",
                 "wp_y", "corridor", "token", "dir", "claim_step");
+    std::printf(fallback ? " %8s %8s\n" : "\n", "fb_phase", "fb_group");
     for (int i = 0; i < header.agents(); ++i) {
       const auto k = static_cast<std::size_t>(i);
       const bool hasToken = state.tokenCorridor[k] >= 0;
       static const char* const kStatus[] = {"-", "claim", "inside", "granted"};
       const int status = hasToken ? std::clamp(state.tokenStatus[k], 0, 3) : 0;
-      std::printf("%5d %9.3f %9.3f %7s %9.3f %9.3f %8d %7s %4d %10lld\n", i, shown.positions(2 * i),
+      std::printf("%5d %9.3f %9.3f %7s %9.3f %9.3f %8d %7s %4d %10lld", i, shown.positions(2 * i),
                   shown.positions(2 * i + 1), modeName(shown.modes()[k]), state.waypoints[2 * k],
                   state.waypoints[2 * k + 1], state.tokenCorridor[k], kStatus[status],
                   hasToken ? state.tokenDirection[k] : 0, hasToken ? state.tokenClaimStep[k] : 0LL);
+      static const char* const kPhase[] = {"none", "collect", "joined", "execute"};
+      if (fallback) {
+        const int phase = static_cast<unsigned char>(shown.fallback_phase()[k]);
+        std::printf(" %8s %8d", kPhase[std::clamp(phase, 0, 3)], shown.fallback_group(i));
+      }
+      std::printf("\n");
     }
     return kExitOk;
   };

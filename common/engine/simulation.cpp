@@ -43,6 +43,7 @@ AgentState Simulation::stateOf(std::size_t i) const {
   s.waitingCorridor = decisions_[i].waitingCorridor;
   s.waitingDirection = decisions_[i].waitingDirection;
   s.stalled = decisions_[i].stalled;
+  s.queueing = decisions_[i].queueing;
   s.fallbackGroup = decisions_[i].fallbackGroup;
   return s;
 }

@@ -113,6 +113,7 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
                                     parked, &route_, &inbox.states, waitedLastStep_};
   const FallbackCommand cmd = fallback_->update(world, situation, inbox.fallback, d.fallback);
   d.stalled = fallback_->stalled();
+  d.queueing = fallback_->queueing();
   d.fallbackGroup = fallback_->group();
   d.fallbackPhase = fallback_->phase();
   using Kind = FallbackCommand::Kind;
@@ -139,6 +140,7 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
   Params orca = world.params;
   orca.safetyMargin = std::min(orca.safetyMargin, kFallbackSafetyMargin);
   orca.timeHorizon = std::min(orca.timeHorizon, kFallbackTimeHorizon);
+  orca.timeHorizonObst = std::min(orca.timeHorizonObst, kFallbackTimeHorizon);
   d.velocity =
       computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
                           neighbours_, world.obstacles, world.grid, orca, scratch_, walls_);

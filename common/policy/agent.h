@@ -42,6 +42,7 @@ struct Decision {
   std::int8_t waitingDirection = 0;
   // -MAPF variants: the AgentState fields, the agent's fallback phase and its outgoing messages.
   bool stalled = false;
+  bool queueing = false;
   std::int32_t fallbackGroup = -1;
   FallbackPhase fallbackPhase = FallbackPhase::kNone;
   FallbackOutbox fallback;

@@ -32,6 +32,9 @@ struct AgentState {
   // -MAPF variants only (docs/fallback-protocol.md): mean speed below the trigger threshold over
   // the trigger window, and the initiator of the fallback group the agent is in (-1: none).
   bool stalled = false;
+  // Waiting for a corridor or slow next to an agent that is queueing (C-ORCA*-MAPF): a crowd
+  // held back by the token protocol, where no fallback starts.
+  bool queueing = false;
   std::int32_t fallbackGroup = -1;
 };
 

@@ -35,6 +35,8 @@ inline constexpr std::int64_t kFallbackIdleSteps = 100;
 // ORCA while executing a plan: members sit and move on cell centres 1 m apart, so the full
 // safety margin and the 5.4 s horizon only make them creep and lock against each other in the
 // crush the group formed in; a thin margin and a short horizon still keep the true radii apart.
+// The same short horizon for walls: with 33 s an agent may approach a wall at only
+// (distance - radius) / 33 m/s, and a cell centre next to a wall takes minutes to reach.
 inline constexpr double kFallbackSafetyMargin = 0.05;
 inline constexpr double kFallbackTimeHorizon = 1.0;
 // A plan cell counts as reached within this distance of its centre, in cells.
@@ -80,6 +82,8 @@ class FallbackController {
 
   // Published in AgentState: mean speed below the threshold over a full window, in normal mode.
   bool stalled() const { return stalled_; }
+  // Published in AgentState (C-ORCA*-MAPF): waiting for a corridor, or slow behind one that is.
+  bool queueing() const { return queueing_; }
   FallbackPhase phase() const { return phase_; }
   // The group's initiator while in one, else -1.
   std::int32_t group() const { return phase_ == FallbackPhase::kNone ? -1 : group_.initiator; }
@@ -102,6 +106,7 @@ class FallbackController {
 
   StallMeter meter_;
   bool stalled_ = false;
+  bool queueing_ = false;
   FallbackPhase phase_ = FallbackPhase::kNone;
   FallbackGroupKey group_;
   std::vector<FallbackJoin> joins_;  // as initiator, its own last

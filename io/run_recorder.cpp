@@ -52,7 +52,7 @@ void FrameEncoder::noteContacts(const RunMonitor& monitor) {
 }
 
 proto::RecordFrame FrameEncoder::encode(std::int64_t step, const std::vector<RecordedAgent>& agents,
-                                        const RunMonitor& monitor) {
+                                        const RunMonitor& monitor, bool fallback) {
   proto::RecordFrame f;
   f.set_step(step);
   for (const int i : contacts_) f.add_contacts(i);
@@ -87,6 +87,14 @@ proto::RecordFrame FrameEncoder::encode(std::int64_t step, const std::vector<Rec
   f.set_modes(modes);
   f.set_token_status(tokenStatus);
   f.set_token_direction(tokenDirection);
+  if (fallback && !agents.empty()) {
+    std::string phases;
+    for (const RecordedAgent& a : agents) {
+      phases.push_back(static_cast<char>(a.fallbackPhase));
+      f.add_fallback_group(a.fallbackGroup);
+    }
+    f.set_fallback_phase(phases);
+  }
   return f;
 }
 

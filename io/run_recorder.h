@@ -25,6 +25,8 @@ struct RecordedAgent {
   AgentMode mode = AgentMode::kOrca;
   Vec2 waypoint = Vec2::Zero();
   std::optional<CorridorToken> token;
+  std::uint8_t fallbackPhase = 0;  // -MAPF variants: FallbackPhase
+  std::int32_t fallbackGroup = -1;
 };
 
 proto::RecordHeader recordHeader(const std::string& map, const std::string& scen,
@@ -37,8 +39,10 @@ class FrameEncoder {
   // Called after every step, recorded or not, so that a contact between two recorded frames
   // still shows in the next one.
   void noteContacts(const RunMonitor& monitor);
+  // `fallback`: the algorithm has the -MAPF fallback, whose phases and groups every frame then
+  // carries for every agent.
   proto::RecordFrame encode(std::int64_t step, const std::vector<RecordedAgent>& agents,
-                            const RunMonitor& monitor);
+                            const RunMonitor& monitor, bool fallback);
 
  private:
   struct Snapshot {

@@ -300,7 +300,7 @@ class SimHost {
     for (std::size_t i = 0; i < agents_; ++i)
       agents[i] =
           io::RecordedAgent{states_[i].position, states_[i].mode, states_[i].waypoint, tokens_[i]};
-    record_->write(encoder_.encode(step, agents, *monitor_));
+    record_->write(encoder_.encode(step, agents, *monitor_, false));
   }
 
   bool allLiveArrived() const {

@@ -16,7 +16,8 @@ AgentBlock::AgentBlock(std::shared_ptr<const StaticWorld> world,
   agents_.reserve(static_cast<std::size_t>(count));
   for (std::int32_t id = first; id < first + count; ++id) {
     const auto i = static_cast<std::size_t>(id);
-    agents_.emplace_back(id, tasks[i].goal, plan.agents[i], behaviour);
+    agents_.emplace_back(id, tasks[i].goal, plan.agents[i], behaviour,
+                         world_->params.mapfStallWindow);
     positions_.push_back(tasks[i].start);
     velocities_.push_back(Vec2::Zero());
     Decision initial;
@@ -37,6 +38,9 @@ AgentState AgentBlock::stateOf(std::size_t local, std::int64_t step) const {
   s.mode = d.mode;
   s.waitingCorridor = d.waitingCorridor;
   s.waitingDirection = d.waitingDirection;
+  s.stalled = d.stalled;
+  s.queueing = d.queueing;
+  s.fallbackGroup = d.fallbackGroup;
   return s;
 }
 
@@ -54,19 +58,42 @@ std::vector<CorridorToken> AgentBlock::tokens() const {
   return out;
 }
 
-void AgentBlock::publishTo(LocalBus& bus, std::int64_t step) const {
+void AgentBlock::publishTo(LocalBus& bus, std::int64_t step) {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     bus.publish(stateOf(i, step));
     if (decisions_[i].token) bus.publish(*decisions_[i].token);
+    bus.publish(decisions_[i].fallback);
   }
+}
+
+FallbackStats AgentBlock::fallbackStats() const {
+  FallbackStats s;
+  for (const Agent& a : agents_) {
+    if (const FallbackController* f = a.fallback()) {
+      s.calls += f->solves();
+      s.agents += f->solvedMembers();
+      s.failed += f->solveFailures();
+    }
+  }
+  s.failed += static_cast<std::int64_t>(timedOutGroups_.size());
+  return s;
 }
 
 void AgentBlock::step(std::int64_t step, LocalBus& bus) {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     bus.deliver(positions_[i], agents_[i].id(), inbox_.states);
     bus.deliverTokens(agents_[i].corridorOfInterest(), inbox_.tokens);
+    bus.deliverFallback(agents_[i].id(), positions_[i], inbox_.fallback);
     decisions_[i] =
         agents_[i].decide(*world_, step, SelfState{positions_[i], velocities_[i]}, inbox_);
+    if (agents_[i].fallbackSolvePending()) {
+      const auto id = static_cast<std::size_t>(agents_[i].id());
+      if (observer_) observer_->solveStarted(id);
+      agents_[i].solveFallback(*world_, step, decisions_[i]);
+      if (observer_) observer_->solveFinished(id);
+    }
+    if (const FallbackController* f = agents_[i].fallback(); f && f->timedOut())
+      timedOutGroups_.emplace(f->timedOut()->initiator, f->timedOut()->requestStep);
   }
   const double dt = world_->params.dt;
   for (std::size_t i = 0; i < agents_.size(); ++i) {

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "common/engine/local_bus.h"
@@ -16,6 +18,22 @@
 #include "common/policy/agent.h"
 
 namespace corca {
+
+// Told about every -MAPF solve as it happens, so that a caller can time solves without the core
+// reading a clock.
+class SolveObserver {
+ public:
+  virtual ~SolveObserver() = default;
+  virtual void solveStarted(std::size_t agent) = 0;
+  virtual void solveFinished(std::size_t agent) = 0;
+};
+
+// The -MAPF fallback's counts over a run (docs/fallback-protocol.md, metrics).
+struct FallbackStats {
+  std::int64_t calls = 0;   // solves, one per group, by its leader
+  std::int64_t agents = 0;  // members summed over those solves
+  std::int64_t failed = 0;  // solves that found no plan, plus groups whose deadline passed
+};
 
 class AgentBlock {
  public:
@@ -30,7 +48,8 @@ class AgentBlock {
   // What the block publishes after `step` (0: the initial states, before any move).
   std::vector<AgentState> states(std::int64_t step) const;
   std::vector<CorridorToken> tokens() const;
-  void publishTo(LocalBus& bus, std::int64_t step) const;
+  // Moves the fallback messages of the last decisions into the bus.
+  void publishTo(LocalBus& bus, std::int64_t step);
 
   std::int32_t first() const { return first_; }
   std::size_t size() const { return agents_.size(); }
@@ -40,6 +59,13 @@ class AgentBlock {
   const std::vector<Vec2>& positions() const { return positions_; }
   const std::vector<Vec2>& velocities() const { return velocities_; }
   const std::vector<Decision>& lastDecisions() const { return decisions_; }
+  const std::vector<Agent>& agents() const { return agents_; }
+  // Solves by this block's leaders; groups whose deadline passed, each counted once (by key).
+  FallbackStats fallbackStats() const;
+  const std::set<std::pair<std::int32_t, std::int64_t>>& timedOutGroups() const {
+    return timedOutGroups_;
+  }
+  void setSolveObserver(SolveObserver* observer) { observer_ = observer; }
 
  private:
   AgentState stateOf(std::size_t local, std::int64_t step) const;
@@ -51,6 +77,8 @@ class AgentBlock {
   std::vector<Vec2> velocities_;
   std::vector<Decision> decisions_;
   Inbox inbox_;
+  SolveObserver* observer_ = nullptr;
+  std::set<std::pair<std::int32_t, std::int64_t>> timedOutGroups_;
 };
 
 }  // namespace corca

@@ -32,6 +32,9 @@ class Simulation {
   const std::vector<Vec2>& velocities() const { return fleet_.velocities(); }
   const std::vector<Decision>& lastDecisions() const { return fleet_.lastDecisions(); }
   std::size_t agentCount() const { return fleet_.size(); }
+  const std::vector<Agent>& agents() const { return fleet_.agents(); }
+  FallbackStats fallbackStats() const { return fleet_.fallbackStats(); }
+  void setSolveObserver(SolveObserver* observer) { fleet_.setSolveObserver(observer); }
 
  private:
   std::shared_ptr<const StaticWorld> world_;

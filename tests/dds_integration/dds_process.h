@@ -367,11 +367,13 @@ inline proto::RunResult runInProcess(const Instance& i, const TempDir& dir) {
 }
 
 // Whether `corca run` knows the algorithm (exit 2 when it does not).
+// Whether `corca launch` runs the algorithm at all: it refuses (exit 2, before starting any
+// process) the ones the DDS types do not carry yet.
 inline bool algoAvailable(const std::string& algo, const TempDir& dir) {
-  const Output o =
-      runToEnd({kCorca, "run", "--map", map("gap-64-64.map"), "--scen",
-                scen("gap/gap-64-64-1.scen"), "--agents", "1", "--algo", algo, "--max-steps", "1"},
-               dir, "probe-" + algo, 60s);
+  const Output o = runToEnd(
+      {kCorca, "launch", "--map", map("gap-64-64.map"), "--scen", scen("gap/gap-64-64-1.scen"),
+       "--agents", "1", "--algo", algo, "--max-steps", "1", "--domain", "232"},
+      dir, "probe-" + algo, 60s);
   return o.code != 2;
 }
 

@@ -9,7 +9,7 @@
 namespace corca::it {
 namespace {
 
-// Adding an algorithm is one line here; those `corca run` does not know (exit 2) are skipped.
+// Adding an algorithm is one line here; those `corca launch` refuses (exit 2) are skipped.
 const std::vector<std::string> kAlgos = {"orca",          "corca",     "lns-orca",
                                          "corca-nodrift", "orca-mapf", "corca-mapf"};
 

@@ -36,10 +36,24 @@ std::vector<io::RecordedAgent> recordedAgents(const Simulation& sim) {
   std::vector<io::RecordedAgent> agents(sim.agentCount());
   for (std::size_t i = 0; i < agents.size(); ++i) {
     const Decision& d = sim.lastDecisions()[i];
-    agents[i] = io::RecordedAgent{sim.positions()[i], d.mode, d.waypoint, d.token};
+    agents[i] = io::RecordedAgent{
+        sim.positions()[i], d.mode, d.waypoint, d.token, static_cast<std::uint8_t>(d.fallbackPhase),
+        d.fallbackGroup};
   }
   return agents;
 }
+
+// Wall clock around every -MAPF solve: the core itself never reads a clock.
+class SolveTimer : public SolveObserver {
+ public:
+  void solveStarted(std::size_t) override { start_ = Clock::now(); }
+  void solveFinished(std::size_t) override { seconds_ += secondsSince(start_); }
+  double seconds() const { return seconds_; }
+
+ private:
+  Clock::time_point start_;
+  double seconds_ = 0.0;
+};
 
 }  // namespace
 
@@ -87,6 +101,9 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
   const FleetPlan plan = planInstance(*world, instance, options.plan ? &*options.plan : nullptr);
   Simulation sim(world, instance.scenario.agents, plan);
   const double planSeconds = secondsSince(planStart);
+  const bool fallback = behaviourOf(params.algorithm).fallback;
+  SolveTimer solveTimer;
+  sim.setSolveObserver(&solveTimer);
 
   std::optional<io::RecordWriter> record;
   io::FrameEncoder encoder;
@@ -94,7 +111,7 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
     record.emplace(options.recordPath,
                    io::recordHeader(baseName(instance.mapPath), baseName(instance.scenPath), *world,
                                     instance.scenario.agents, plan, options.recordEvery));
-    record->write(encoder.encode(sim.steps(), recordedAgents(sim), sim.monitor()));
+    record->write(encoder.encode(sim.steps(), recordedAgents(sim), sim.monitor(), fallback));
   }
 
   double wall = 0.0;
@@ -110,7 +127,7 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
     stepMax = std::max(stepMax, seconds);
     if (record) encoder.noteContacts(sim.monitor());
     if (record && (sim.steps() % options.recordEvery == 0 || sim.finished()))
-      record->write(encoder.encode(sim.steps(), recordedAgents(sim), sim.monitor()));
+      record->write(encoder.encode(sim.steps(), recordedAgents(sim), sim.monitor(), fallback));
   }
 
   proto::RunResult result =
@@ -124,6 +141,13 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
   result.set_step_ms_mean(sim.steps() > 0 ? 1e3 * wall / static_cast<double>(sim.steps()) : 0.0);
   result.set_step_ms_max(1e3 * stepMax);
   result.set_step_cpu_ms_mean(sim.steps() > 0 ? 1e3 * cpu / static_cast<double>(sim.steps()) : 0.0);
+  if (fallback) {
+    const FallbackStats fb = sim.fallbackStats();
+    result.set_mapf_calls(static_cast<std::int32_t>(fb.calls));
+    result.set_mapf_agents(static_cast<std::int32_t>(fb.agents));
+    result.set_mapf_solve_ms(1e3 * solveTimer.seconds());
+    result.set_mapf_failed(static_cast<std::int32_t>(fb.failed));
+  }
   return result;
 }
 

@@ -44,6 +44,7 @@ class AgentProcess {
     }
     inboxReader_ = participant_.inboxReader(options_.first, wakeup_);
     block_.emplace(fleet_.world, fleet_.tasks, fleet_.plan, options_.first, options_.count);
+    block_->setSolveObserver(&solveTimer_);
     book_.emplace(fleet_.world->params, fleet_.plan);
     bus_.emplace(busFor(*fleet_.world));
 
@@ -149,6 +150,8 @@ class AgentProcess {
     for (const idl::StateBundle& b : pending_[step]) {
       for (const idl::AgentState& s : b.states()) bus.publish(dds::fromIdl(s));
       for (const idl::CorridorToken& t : b.tokens()) bus.publish(dds::fromIdl(t));
+      FallbackOutbox fallback = dds::fallbackOf(b);
+      bus.publish(fallback);
     }
     pending_.erase(pending_.begin(), pending_.upper_bound(step));
     bus.advance();
@@ -168,6 +171,7 @@ class AgentProcess {
     for (std::size_t i = 0; i < block_->size(); ++i) {
       const CorridorToken* token = decisions[i].token ? &*decisions[i].token : nullptr;
       book_->address(block_->positions()[i], token, lastPositions_, audience);
+      AddressBook::addRecipients(decisions[i].fallback, audience);
     }
     // The block's own agents hear each other inside the process.
     audience.erase(options_.first, options_.count);
@@ -179,8 +183,21 @@ class AgentProcess {
     bundle.first_agent(options_.first);
     bundle.step(step);
     bundle.audience(audience.words());
-    for (const AgentState& s : block_->states(step)) bundle.states().push_back(dds::toIdl(s));
+    const auto& decisions = block_->lastDecisions();
+    const std::vector<AgentState> states = block_->states(step);
+    for (std::size_t i = 0; i < states.size(); ++i)
+      bundle.states().push_back(
+          dds::toIdl(states[i], static_cast<std::uint8_t>(decisions[i].fallbackPhase)));
     for (const CorridorToken& t : block_->tokens()) bundle.tokens().push_back(dds::toIdl(t, step));
+    for (const Decision& d : decisions) dds::addToBundle(d.fallback, bundle);
+    const FallbackStats stats = block_->fallbackStats();
+    bundle.mapf_calls(stats.calls);
+    bundle.mapf_agents(stats.agents);
+    bundle.mapf_solve_failures(stats.failed -
+                               static_cast<std::int64_t>(block_->timedOutGroups().size()));
+    bundle.mapf_solve_ms(1e3 * solveTimer_.seconds);
+    for (const auto& [initiator, requestStep] : block_->timedOutGroups())
+      bundle.mapf_timed_out().push_back(dds::toIdl(FallbackGroupKey{initiator, requestStep}));
     return bundle;
   }
 
@@ -217,6 +234,15 @@ class AgentProcess {
   std::optional<LocalBus> bus_;
   std::map<std::int64_t, std::vector<idl::StateBundle>> pending_;
   std::vector<Vec2> lastPositions_;
+  // Wall clock around the block's -MAPF solves (the core reads no clock).
+  struct SolveTimer : SolveObserver {
+    void solveStarted(std::size_t) override { start = Clock::now(); }
+    void solveFinished(std::size_t) override {
+      seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    }
+    Clock::time_point start;
+    double seconds = 0.0;
+  } solveTimer_;
 };
 
 }  // namespace

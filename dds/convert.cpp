@@ -2,7 +2,7 @@
 
 namespace corca::dds {
 
-idl::AgentState toIdl(const AgentState& s) {
+idl::AgentState toIdl(const AgentState& s, std::uint8_t fallbackPhase) {
   idl::AgentState o;
   o.id(s.id);
   o.step(s.step);
@@ -17,6 +17,10 @@ idl::AgentState toIdl(const AgentState& s) {
   o.mode(static_cast<std::uint8_t>(s.mode));
   o.waiting_corridor(s.waitingCorridor);
   o.waiting_direction(static_cast<std::uint8_t>(s.waitingDirection));
+  o.stalled(s.stalled);
+  o.queueing(s.queueing);
+  o.fallback_group(s.fallbackGroup);
+  o.fallback_phase(fallbackPhase);
   return o;
 }
 
@@ -31,6 +35,9 @@ AgentState fromIdl(const idl::AgentState& s) {
   o.mode = static_cast<AgentMode>(s.mode());
   o.waitingCorridor = s.waiting_corridor();
   o.waitingDirection = static_cast<std::int8_t>(s.waiting_direction());
+  o.stalled = s.stalled();
+  o.queueing = s.queueing();
+  o.fallbackGroup = s.fallback_group();
   return o;
 }
 
@@ -53,6 +60,102 @@ CorridorToken fromIdl(const idl::CorridorToken& t) {
   o.claimStep = t.claim_step();
   o.status = static_cast<TokenStatus>(t.status());
   return o;
+}
+
+idl::GroupKey toIdl(const FallbackGroupKey& k) {
+  idl::GroupKey o;
+  o.initiator(k.initiator);
+  o.request_step(k.requestStep);
+  return o;
+}
+
+FallbackGroupKey fromIdl(const idl::GroupKey& k) {
+  return {k.initiator(), k.request_step()};
+}
+
+void addToBundle(const FallbackOutbox& outbox, idl::StateBundle& bundle) {
+  for (const FallbackRequest& r : outbox.requests) {
+    idl::FallbackRequest o;
+    o.sender(r.sender);
+    o.group(toIdl(r.group));
+    o.hop(static_cast<std::uint8_t>(r.hop));
+    bundle.requests().push_back(o);
+  }
+  for (const FallbackJoin& j : outbox.joins) {
+    idl::FallbackJoin o;
+    o.sender(j.sender);
+    o.group(toIdl(j.group));
+    o.recipients(j.recipients);
+    o.position_x(j.position.x());
+    o.position_y(j.position.y());
+    o.goal_x(j.goal.x());
+    o.goal_y(j.goal.y());
+    for (const Vec2& w : j.route) {
+      o.route().push_back(w.x());
+      o.route().push_back(w.y());
+    }
+    for (const SeenAgent& a : j.seen) {
+      idl::SeenAgent seen;
+      seen.id(a.id);
+      seen.cell(a.cell);
+      o.seen().push_back(seen);
+    }
+    bundle.joins().push_back(std::move(o));
+  }
+  for (const FallbackPlan& p : outbox.plans) {
+    idl::FallbackPlan o;
+    o.sender(p.sender);
+    o.group(toIdl(p.group));
+    o.recipients(p.recipients);
+    o.solved(p.solved);
+    o.deadline(p.deadline);
+    for (const MemberPath& m : p.paths) {
+      idl::MemberPath path;
+      path.agent(m.agent);
+      path.cells(m.cells);
+      o.paths().push_back(std::move(path));
+    }
+    bundle.plans().push_back(std::move(o));
+  }
+  for (const FallbackProgress& p : outbox.progress) {
+    idl::FallbackProgress o;
+    o.sender(p.sender);
+    o.group(toIdl(p.group));
+    o.recipients(p.recipients);
+    o.reached(p.reached);
+    bundle.progress().push_back(std::move(o));
+  }
+}
+
+FallbackOutbox fallbackOf(const idl::StateBundle& bundle) {
+  FallbackOutbox out;
+  for (const idl::FallbackRequest& r : bundle.requests())
+    out.requests.push_back({r.sender(), fromIdl(r.group()), static_cast<std::int8_t>(r.hop())});
+  for (const idl::FallbackJoin& j : bundle.joins()) {
+    FallbackJoin o;
+    o.sender = j.sender();
+    o.group = fromIdl(j.group());
+    o.recipients = j.recipients();
+    o.position = Vec2(j.position_x(), j.position_y());
+    o.goal = Vec2(j.goal_x(), j.goal_y());
+    for (std::size_t k = 0; k + 1 < j.route().size(); k += 2)
+      o.route.emplace_back(j.route()[k], j.route()[k + 1]);
+    for (const idl::SeenAgent& a : j.seen()) o.seen.push_back({a.id(), a.cell()});
+    out.joins.push_back(std::move(o));
+  }
+  for (const idl::FallbackPlan& p : bundle.plans()) {
+    FallbackPlan o;
+    o.sender = p.sender();
+    o.group = fromIdl(p.group());
+    o.recipients = p.recipients();
+    o.solved = p.solved();
+    o.deadline = p.deadline();
+    for (const idl::MemberPath& m : p.paths()) o.paths.push_back({m.agent(), m.cells()});
+    out.plans.push_back(std::move(o));
+  }
+  for (const idl::FallbackProgress& p : bundle.progress())
+    out.progress.push_back({p.sender(), fromIdl(p.group()), p.recipients(), p.reached()});
+  return out;
 }
 
 }  // namespace corca::dds

@@ -4,14 +4,21 @@
 #include <cstdint>
 
 #include "common/protocol/corridor_token.h"
+#include "common/protocol/fallback_messages.h"
 #include "common/protocol/messages.h"
 #include "idl/corca_messages.h"
 
 namespace corca::dds {
 
-idl::AgentState toIdl(const AgentState& s);
+idl::AgentState toIdl(const AgentState& s, std::uint8_t fallbackPhase = 0);
 AgentState fromIdl(const idl::AgentState& s);
 idl::CorridorToken toIdl(const CorridorToken& t, std::int64_t sentStep);
 CorridorToken fromIdl(const idl::CorridorToken& t);
+
+// The fallback messages of one sender's outbox into a bundle, and back.
+void addToBundle(const FallbackOutbox& outbox, idl::StateBundle& bundle);
+FallbackOutbox fallbackOf(const idl::StateBundle& bundle);
+idl::GroupKey toIdl(const FallbackGroupKey& k);
+FallbackGroupKey fromIdl(const idl::GroupKey& k);
 
 }  // namespace corca::dds

@@ -25,14 +25,15 @@ struct TopicSpec {
 
 // docs/dds-runtime.md, Topics and QoS: every topic is reliable and transient-local, so a process
 // that matches late still gets what it needs (the setup, the ready notes, the initial states, the
-// last tick). Depths: one setup, one note per process, a few steps of states per process (lock-
-// step keeps at most two in flight), the latest tick.
+// last tick). Depths: one setup, room for duplicate ready notes of one key, a few steps of states
+// per process (lock- step keeps at most two in flight), the latest tick.
 TopicSpec specOf(TopicKind kind) {
   switch (kind) {
     case TopicKind::kSetup:
       return {"corca/setup", 1};
     case TopicKind::kReady:
-      return {"corca/ready", 1};
+      // Two processes claiming the same block write the same key: the reader must keep both.
+      return {"corca/ready", 8};
     case TopicKind::kStates:
       return {"corca/states", 8};
     case TopicKind::kTick:

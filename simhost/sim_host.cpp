@@ -4,15 +4,18 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
 #include "common/engine/run_monitor.h"
+#include "common/policy/behaviour.h"
 #include "common/protocol/audience.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
@@ -80,6 +83,7 @@ class SimHost {
     monitor_.emplace(fleet_.world->grid, params, goals);
     book_.emplace(params, fleet_.plan);
     states_.assign(agents_, AgentState{});
+    phases_.assign(agents_, 0);
 
     idl::Ready ready;
     ready.first_agent(-1);
@@ -208,9 +212,16 @@ class SimHost {
     }
     tokens_.assign(agents_, std::nullopt);
     for (auto& [first, bundle] : inbox_[step]) {
-      for (const idl::AgentState& s : bundle.states())
-        if (s.id() >= 0 && static_cast<std::size_t>(s.id()) < agents_)
-          states_[static_cast<std::size_t>(s.id())] = dds::fromIdl(s);
+      for (const idl::AgentState& s : bundle.states()) {
+        if (s.id() < 0 || static_cast<std::size_t>(s.id()) >= agents_) continue;
+        states_[static_cast<std::size_t>(s.id())] = dds::fromIdl(s);
+        phases_[static_cast<std::size_t>(s.id())] = s.fallback_phase();
+      }
+      mapfCounts_[first] = {bundle.mapf_calls(), bundle.mapf_agents(),
+                            bundle.mapf_solve_failures()};
+      mapfSolveMs_[first] = bundle.mapf_solve_ms();
+      for (const idl::GroupKey& k : bundle.mapf_timed_out())
+        timedOut_.emplace(k.initiator(), k.request_step());
       for (const idl::CorridorToken& t : bundle.tokens())
         if (t.agent() >= 0 && static_cast<std::size_t>(t.agent()) < agents_)
           tokens_[static_cast<std::size_t>(t.agent())] = dds::fromIdl(t);
@@ -298,9 +309,10 @@ class SimHost {
   void recordFrame(std::int64_t step) {
     std::vector<io::RecordedAgent> agents(agents_);
     for (std::size_t i = 0; i < agents_; ++i)
-      agents[i] =
-          io::RecordedAgent{states_[i].position, states_[i].mode, states_[i].waypoint, tokens_[i]};
-    record_->write(encoder_.encode(step, agents, *monitor_, false));
+      agents[i] = io::RecordedAgent{states_[i].position, states_[i].mode, states_[i].waypoint,
+                                    tokens_[i],          phases_[i],      states_[i].fallbackGroup};
+    record_->write(encoder_.encode(step, agents, *monitor_,
+                                   behaviourOf(fleet_.world->params.algorithm).fallback));
   }
 
   bool allLiveArrived() const {
@@ -325,6 +337,21 @@ class SimHost {
     result.set_wall_s(wall);
     result.set_step_ms_mean(step > 0 ? 1e3 * wall / static_cast<double>(step) : 0.0);
     result.set_processes(static_cast<std::int32_t>(processes_.size()));
+    if (behaviourOf(fleet_.world->params.algorithm).fallback) {
+      std::int64_t calls = 0, members = 0, failed = 0;
+      double solveMs = 0.0;
+      for (const auto& [first, c] : mapfCounts_) {
+        calls += c[0];
+        members += c[1];
+        failed += c[2];
+      }
+      for (const auto& [first, ms] : mapfSolveMs_) solveMs += ms;
+      result.set_mapf_calls(static_cast<std::int32_t>(calls));
+      result.set_mapf_agents(static_cast<std::int32_t>(members));
+      result.set_mapf_solve_ms(solveMs);
+      result.set_mapf_failed(
+          static_cast<std::int32_t>(failed + static_cast<std::int64_t>(timedOut_.size())));
+    }
     result.set_startup_s(startupSeconds_);
     result.set_corridor_conflicts(corridorConflicts_);
     for (std::int32_t id : lost_) result.add_lost_agents(id);
@@ -359,6 +386,10 @@ class SimHost {
   std::vector<Process> processes_;
   std::vector<AgentState> states_;                    // latest state of every agent
   std::vector<std::optional<CorridorToken>> tokens_;  // and the token it sent with it
+  std::vector<std::uint8_t> phases_;  // -MAPF: each agent's fallback phase, for the record
+  std::map<std::int32_t, std::array<std::int64_t, 3>> mapfCounts_;  // per process, latest
+  std::map<std::int32_t, double> mapfSolveMs_;
+  std::set<std::pair<std::int32_t, std::int64_t>> timedOut_;  // groups, each counted once
   std::optional<io::RecordWriter> record_;
   io::FrameEncoder encoder_;
   std::map<std::int64_t, std::map<std::int32_t, idl::StateBundle>> inbox_;

@@ -80,6 +80,15 @@ AddressBook::AddressBook(const Params& params, const FleetPlan& plan)
   }
 }
 
+void AddressBook::addRecipients(const FallbackOutbox& outbox, AgentSet& out) {
+  for (const FallbackJoin& m : outbox.joins)
+    for (std::int32_t id : m.recipients) out.insert(id);
+  for (const FallbackPlan& m : outbox.plans)
+    for (std::int32_t id : m.recipients) out.insert(id);
+  for (const FallbackProgress& m : outbox.progress)
+    for (std::int32_t id : m.recipients) out.insert(id);
+}
+
 const std::vector<std::int32_t>& AddressBook::corridorUsers(int corridor) const {
   if (corridor < 0 || static_cast<std::size_t>(corridor) >= users_.size()) return kNobody;
   return users_[static_cast<std::size_t>(corridor)];

@@ -14,6 +14,7 @@
 #include "common/geometry/vec2.h"
 #include "common/plan/fleet_plan.h"
 #include "common/protocol/corridor_token.h"
+#include "common/protocol/fallback_messages.h"
 
 namespace corca {
 
@@ -44,6 +45,10 @@ class AddressBook {
   // `lastPositions`, the positions of every agent one step earlier) and, if set, its token.
   void address(const Vec2& position, const CorridorToken* token,
                const std::vector<Vec2>& lastPositions, AgentSet& out) const;
+
+  // Adds the recipients of the outbox's addressed messages (the -MAPF joins, plans and
+  // progress); its requests are range-delivered and covered by address().
+  static void addRecipients(const FallbackOutbox& outbox, AgentSet& out);
 
   double reach() const { return reach_; }
   // Agents whose plan crosses the corridor (they may ask for its tokens).

@@ -100,11 +100,6 @@ class Launch {
 
   int run() {
     const Params params = flags_.params.resolve();
-    if (behaviourOf(params.algorithm).fallback) {
-      // Their four fallback messages are not in the DDS types yet (docs/dds-runtime.md).
-      throw UsageError(std::string("--algo ") + algorithmName(params.algorithm) +
-                       " does not run over DDS yet; use corca run");
-    }
     const Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
     if (!flags_.plan.empty()) {
       // A plan for another instance is refused here too, not after the fleet has started.

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Whole runs compared: every instance below once in-process (corca run) and once over DDS
+# (corca launch), printing steps, flowtime and whether every per-agent arrival matches.
+#   tools/bench/dds_equivalence.sh [BUILD_DIR] [DOMAIN]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+BIN=${1:-build}/bin/corca
+DOMAIN=${2:-70}
+printf '| map | scen | agents | algo | processes | steps | flowtime (s) | stop | DDS = in-process |\n'
+printf '|---|---|---|---|---|---|---|---|---|\n'
+compare() {  # map scen agents algo agents-per-process
+  local local_line dds_line
+  local_line=$("$BIN" run --map "$1" --scen "$2" --agents "$3" --algo "$4" --json)
+  dds_line=$("$BIN" launch --map "$1" --scen "$2" --agents "$3" --algo "$4" \
+    --agents-per-process "$5" --domain "$DOMAIN" --wait-s 60 --json || true)
+  python3 - "$1" "$2" "$3" "$4" "$local_line" "$dds_line" <<'PY'
+import json, os, sys
+m, s, n, algo, a, b = sys.argv[1:7]
+a = json.loads(a)
+try:
+    b = json.loads(b)
+except ValueError:
+    b = {}
+keys = ("steps", "flowtime", "arrivals", "stop_reason", "collisions_agent", "collisions_obstacle")
+same = all(a.get(k) == b.get(k) for k in keys)
+print(f"| {os.path.basename(m)} | {os.path.basename(s)} | {n} | {algo} | {b.get('processes', '-')} | "
+      f"{a['steps']} | {a['flowtime']:.1f} | {a['stop_reason']} | {'yes' if same else 'NO'} |")
+PY
+}
+compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 10 orca 2
+for algo in corca lns-orca corca-nodrift; do
+  compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 20 "$algo" 4
+done
+for algo in orca corca lns-orca corca-nodrift; do
+  compare data/maps/random-64-64-10.map data/scens/random-64-64-10-random-3.scen 30 "$algo" 5
+done
+compare data/maps/room-32-32-4.map data/scens/room-32-32-4-random-2.scen 10 corca 2
+compare data/maps/warehouse-20-40-10-2-1.map data/scens/warehouse-20-40-10-2-1-random-2.scen 30 corca 5
+compare data/maps/random-64-64-10.map data/scens/random-64-64-10-random-3.scen 30 orca-mapf 6
+compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 20 corca-mapf 5

@@ -12,6 +12,7 @@ file(GLOB CORCA_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_te
 if(CORCA_CLI_TESTS)
   add_executable(corca_cli_tests ${CORCA_CLI_TESTS})
   target_link_libraries(corca_cli_tests PRIVATE GTest::gtest_main)
+  target_include_directories(corca_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(corca_cli_tests PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      CORCA_BIN="$<TARGET_FILE:corca>")
   add_dependencies(corca_cli_tests corca)

@@ -8,25 +8,12 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/cli/run_corca.h"
+
 namespace {
 
-struct Output {
-  int code = -1;
-  std::string text;
-};
-
-Output run(const std::string& args) {
-  const std::string command =
-      std::string("cd ") + CORCA_SOURCE_DIR + " && " + CORCA_BIN + " " + args + " 2>&1";
-  Output out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) out.text += buffer.data();
-  const int status = pclose(pipe);
-  out.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using corca::cli_test::Output;
+using corca::cli_test::run;
 
 TEST(Record, RunRecordReadsBackThroughInspectAndRender) {
   const auto dir =

@@ -11,34 +11,15 @@
 #include <sstream>
 #include <string>
 
+#include "tests/cli/run_corca.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Output {
-  int code = -1;
-  std::string text;
-};
-
-Output run(const std::string& args) {
-  const std::string command =
-      std::string("cd ") + CORCA_SOURCE_DIR + " && " + CORCA_BIN + " " + args + " 2>&1";
-  Output out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) out.text += buffer.data();
-  const int status = pclose(pipe);
-  out.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using corca::cli_test::Output;
+using corca::cli_test::run;
+using corca::cli_test::slurp;
 
 std::string line(const std::string& algo, int instance, bool success, double flowtime,
                  const std::string& extra = "") {

@@ -184,7 +184,7 @@ class SimHost {
     std::uint64_t seen = wakeup_.count();
     for (;;) {
       for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
-        if (bundle.step() < step || dds::writerPrefix(info) == participant_.prefix()) continue;
+        if (bundle.step() < step) continue;
         inbox_[bundle.step()][bundle.first_agent()] = std::move(bundle);
       }
       auto& got = inbox_[step];

@@ -26,10 +26,6 @@ void AgentSet::insert(std::int32_t id) {
   words_[word] |= std::uint64_t{1} << (static_cast<unsigned>(id) % 64);
 }
 
-void AgentSet::insertAll(std::size_t agents) {
-  for (std::size_t id = 0; id < agents; ++id) insert(static_cast<std::int32_t>(id));
-}
-
 void AgentSet::erase(std::int32_t first, std::int32_t count) {
   for (std::int32_t id = std::max(first, 0); id < first + count; ++id) {
     const auto word = static_cast<std::size_t>(id) / 64;

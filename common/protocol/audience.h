@@ -25,7 +25,6 @@ class AgentSet {
   static AgentSet fromWords(std::vector<std::uint64_t> words);
 
   void insert(std::int32_t id);
-  void insertAll(std::size_t agents);
   void erase(std::int32_t first, std::int32_t count);
   bool contains(std::int32_t id) const;
   // Whether any id in first .. first + count - 1 is in the set.

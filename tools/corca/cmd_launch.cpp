@@ -140,7 +140,6 @@ class Launch {
     if (flags_.tolerateLoss) simhost.push_back("--tolerate-loss");
 
     installSignals();
-    const auto start = Clock::now();
     names_.push_back("corca-coordinator");
     group_.start(withBus(coordinator), (logs_ / "coordinator.out").string(),
                  (logs_ / "coordinator.log").string());
@@ -169,7 +168,7 @@ class Launch {
     double cpuSeconds = 0.0;  // sim host and agents: the load-independent cost of the run
     while (group_.running() > 0) {
       if (launchSignal != 0) {
-        for (const ChildExit& e : group_.stopAll(std::chrono::milliseconds(3000))) (void)e;
+        group_.stopAll(std::chrono::milliseconds(3000));
         std::fprintf(stderr, "corca: launch interrupted; every process stopped\n");
         cleanup();
         return 130;
@@ -208,7 +207,6 @@ class Launch {
         }
       }
     }
-    (void)start;
     const fs::path resultFile = logs_ / "result.json";
     if (!fs::exists(resultFile)) {
       std::fprintf(stderr, "corca: error: %s\n",

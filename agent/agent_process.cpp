@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
 #include "dds/ready_roster.h"
+#include "dds/setup_cache.h"
 #include "dds/take.h"
 
 namespace corca::agent {
@@ -34,8 +36,7 @@ class AgentProcess {
   }
 
   int run() {
-    const auto& flags = options_.process;
-    fleet_ = dds::awaitSetup(setupReader_, wakeup_, flags.bus.domain, flags.waitSeconds, stop_);
+    obtainSetup();
     const auto agents = static_cast<std::int32_t>(fleet_.tasks.size());
     if (options_.first + options_.count > agents) {
       throw std::runtime_error(blockName(options_.first, options_.count) +
@@ -62,13 +63,19 @@ class AgentProcess {
     std::optional<idl::StateBundle> initial = bundleOf(0, addressed());
     toSimHost(*initial);
     for (std::int64_t step = 0;; ++step) {
-      const std::optional<idl::Tick> tick = awaitTick(step);
+      const std::optional<idl::Tick> tick = initial ? awaitFirstTick() : awaitTick(step);
       if (!tick) return 130;
       if (tick->stop()) {
         spdlog::info("{}: run over at step {} ({})", blockName(options_.first, options_.count),
                      tick->step(), tick->stop_reason());
         if (dds::canLeaveNow(options_.process.bus.transport)) dds::leaveNow(0);
         return 0;
+      }
+      if (initial && tick->step() > 0) {
+        rejoin(*tick);
+        initial.reset();
+        step = tick->step();
+        continue;
       }
       if (initial) {
         // Where the other processes listen is known from the first tick on.
@@ -89,6 +96,79 @@ class AgentProcess {
     dds::BusOptions b = o.process.bus;
     b.name = "corca-agent " + blockName(o.first, o.count);
     return b;
+  }
+
+  // From the setup cache when it is there, else from the coordinator (then kept in the cache).
+  void obtainSetup() {
+    const auto& flags = options_.process;
+    const std::string& cache = options_.setupCache;
+    if (!cache.empty()) {
+      if (std::optional<idl::FleetSetup> kept = dds::loadSetup(cache)) {
+        fleet_ = dds::decodeSetup(*kept, cache);
+        spdlog::info("{}: setup of run {} from {}", blockName(options_.first, options_.count),
+                     fleet_.runId, cache);
+        return;
+      }
+    }
+    const idl::FleetSetup setup =
+        dds::awaitSetupSample(setupReader_, wakeup_, flags.bus.domain, flags.waitSeconds, stop_);
+    fleet_ = dds::decodeSetup(setup);
+    if (!cache.empty()) dds::saveSetup(cache, setup);
+  }
+
+  // Where the tick lists this block: its index, or -1.
+  int entryOf(const idl::Tick& tick) const {
+    for (std::size_t p = 0; p < tick.process_first().size(); ++p)
+      if (tick.process_first()[p] == options_.first) return static_cast<int>(p);
+    return -1;
+  }
+
+  // Whether the tick's entry `p` names this process's participant as the block's host.
+  bool hostedHere(const idl::Tick& tick, int p) const {
+    const auto& guids = tick.process_guid();
+    const std::size_t at = 12 * static_cast<std::size_t>(p);
+    if (p < 0 || guids.size() < at + 12) return false;
+    const auto me = participant_.prefix();
+    return std::equal(me.value, me.value + 12, guids.begin() + static_cast<std::ptrdiff_t>(at));
+  }
+
+  // The first tick meant for this process: the run's first (step 0), or, for a process that
+  // was restarted mid-run, the first that lists it as its block's host again. Until the sim
+  // host takes it back, ticks name the process it replaces (or none, once that one is lost).
+  std::optional<idl::Tick> awaitFirstTick() {
+    const auto deadline =
+        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+    std::uint64_t seen = wakeup_.count();
+    bool running = false;
+    while (!stop_) {
+      for (auto& [tick, info] : dds::takeAll<idl::Tick>(tickReader_)) {
+        if (tick.stop()) return tick;
+        if (hostedHere(tick, entryOf(tick))) return tick;
+        running = running || tick.step() > 0;
+      }
+      if (Clock::now() > deadline) {
+        const std::string block = blockName(options_.first, options_.count);
+        fail(running ? "the run is under way and the sim host has not taken " + block +
+                           " back (another process still hosts them: a duplicate, or one whose "
+                           "lease has not run out yet)"
+                     : "no tick for step 0 within the wait (no sim host on DDS domain " +
+                           std::to_string(options_.process.bus.domain) + "?)");
+      }
+      seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
+    }
+    return std::nullopt;
+  }
+
+  // Restarted mid-run and taken back at `tick`: the agents stand where the fleet last saw them
+  // for this one step (this process has none of the step's bundles), then go on as usual.
+  void rejoin(const idl::Tick& tick) {
+    readPositions(tick);
+    block_->resume(lastPositions_);
+    spdlog::warn("{}: rejoined the run at step {}", blockName(options_.first, options_.count),
+                 tick.step());
+    const idl::StateBundle next = bundleOf(tick.step() + 1, addressed());
+    toSimHost(next);
+    toPeers(next, tick);
   }
 
   [[noreturn]] void fail(const std::string& what) const {
@@ -123,10 +203,11 @@ class AgentProcess {
 
   // Waits until every bundle of the tick's step addressed to this block has arrived.
   bool gatherBundles(const idl::Tick& tick) {
-    std::int32_t due = -1;
-    for (std::size_t p = 0; p < tick.process_first().size(); ++p)
-      if (tick.process_first()[p] == options_.first) due = tick.bundles_due()[p];
-    if (due < 0) fail("the sim host does not know this process");
+    const int entry = entryOf(tick);
+    if (entry < 0) fail("the sim host does not know this process");
+    if (!hostedHere(tick, entry))
+      fail("the sim host handed these agents to another process (a restart of this one?)");
+    const std::int32_t due = tick.bundles_due()[static_cast<std::size_t>(entry)];
     const auto deadline =
         Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
     std::uint64_t seen = wakeup_.count();

@@ -1,11 +1,13 @@
 // corca-agent: one process hosting a block of agents (docs/dds-runtime.md). It receives the
 // coordinator's setup, then each step: waits for the sim host's tick, gathers the bundles
 // addressed to its agents, steps them with the same AgentBlock as the in-process engine, and
-// publishes one addressed bundle of their states and tokens.
+// publishes one addressed bundle of their states and tokens. Restarted mid-run, it takes its
+// agents back where the sim host last saw them and goes on from there.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <string>
 
 #include "dds/bus_flags.h"
 
@@ -15,6 +17,9 @@ struct AgentOptions {
   dds::ProcessFlags process;
   std::int32_t first = 0;
   std::int32_t count = 1;
+  // Keep the coordinator's setup here, and start from it when it is already there: a restarted
+  // agent rejoins its run without the coordinator (docs/dds-runtime.md, Restart).
+  std::string setupCache;
 };
 
 // Runs until the sim host says stop (returns 0) or `stop` is set (returns 130). Throws

@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
       app.add_option("--id", id, "The agent this process hosts")->check(CLI::NonNegativeNumber);
   auto* idsFlag = app.add_option("--ids", ids, "A block of agents A-B (inclusive) to host");
   idFlag->excludes(idsFlag);
+  app.add_option("--setup-cache", options.setupCache,
+                 "Keep the coordinator's setup in FILE; start from it when FILE exists (restart "
+                 "without the coordinator)");
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);

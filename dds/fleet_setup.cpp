@@ -10,8 +10,6 @@
 namespace corca::dds {
 namespace {
 
-constexpr const char* kSource = "setup from the coordinator";
-
 // Names a run by its content: processes started for another instance on the same domain
 // see a different id and refuse it.
 std::string contentId(const std::string& a, const std::string& b) {
@@ -38,19 +36,19 @@ idl::FleetSetup encodeSetup(const std::string& mapName, const std::string& scenN
   return s;
 }
 
-Fleet decodeSetup(const idl::FleetSetup& setup) {
+Fleet decodeSetup(const idl::FleetSetup& setup, const std::string& source) {
   Fleet f;
   f.runId = setup.run_id();
   f.mapName = setup.map_name();
   f.scenName = setup.scen_name();
   const auto& bytes = setup.plan();
   if (!f.planFile.ParseFromArray(bytes.data(), static_cast<int>(bytes.size())))
-    throw InputError(kSource, 0, "the plan does not decode");
+    throw InputError(source, 0, "the plan does not decode");
   if (f.planFile.agents_size() != setup.agents())
-    throw InputError(kSource, 0,
+    throw InputError(source, 0,
                      "the plan has " + std::to_string(f.planFile.agents_size()) +
                          " agents, the setup says " + std::to_string(setup.agents()));
-  const Params params = io::applyConfig(f.planFile.config(), Params{}, kSource);
+  const Params params = io::applyConfig(f.planFile.config(), Params{}, source);
   Grid grid = parseMovingAiMap(setup.map_text(), f.mapName, params.cellSize);
   for (const auto& a : f.planFile.agents()) {
     AgentTask t;
@@ -58,7 +56,7 @@ Fleet decodeSetup(const idl::FleetSetup& setup) {
     t.goal = Vec2(a.goal_x(), a.goal_y());
     f.tasks.push_back(t);
   }
-  f.plan = io::fromPlanFile(f.planFile, kSource, grid, f.tasks, f.mapName);
+  f.plan = io::fromPlanFile(f.planFile, source, grid, f.tasks, f.mapName);
   f.world = std::make_shared<const StaticWorld>(std::move(grid), params);
   return f;
 }
@@ -74,11 +72,16 @@ namespace corca::dds {
 
 Fleet awaitSetup(eprosima::fastdds::dds::DataReader* reader, Wakeup& wakeup, int domain,
                  double seconds, const std::atomic<bool>& stop) {
+  return decodeSetup(awaitSetupSample(reader, wakeup, domain, seconds, stop));
+}
+
+idl::FleetSetup awaitSetupSample(eprosima::fastdds::dds::DataReader* reader, Wakeup& wakeup,
+                                 int domain, double seconds, const std::atomic<bool>& stop) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   std::uint64_t seen = wakeup.count();
   while (!stop) {
     auto samples = takeAll<idl::FleetSetup>(reader);
-    if (!samples.empty()) return decodeSetup(samples.back().first);
+    if (!samples.empty()) return samples.back().first;
     if (std::chrono::steady_clock::now() > deadline) {
       throw std::runtime_error("no coordinator published a setup on DDS domain " +
                                std::to_string(domain) + " within " + std::to_string(seconds) +

@@ -29,9 +29,9 @@ struct Fleet {
 idl::FleetSetup encodeSetup(const std::string& mapName, const std::string& scenName,
                             const std::string& mapText, const proto::PlanFile& plan);
 
-// Throws InputError naming "setup from the coordinator" when the setup does not decode or is
-// inconsistent.
-Fleet decodeSetup(const idl::FleetSetup& setup);
+// Throws InputError naming `source` when the setup does not decode or is inconsistent.
+Fleet decodeSetup(const idl::FleetSetup& setup,
+                  const std::string& source = "setup from the coordinator");
 
 }  // namespace corca::dds
 
@@ -41,8 +41,11 @@ Fleet decodeSetup(const idl::FleetSetup& setup);
 
 namespace corca::dds {
 
-// Waits for the coordinator's setup on `reader` (woken through `wakeup`). Throws
+// Waits for the coordinator's setup sample on `reader` (woken through `wakeup`). Throws
 // std::runtime_error naming the domain when none comes within `seconds` or `stop` is set.
+idl::FleetSetup awaitSetupSample(eprosima::fastdds::dds::DataReader* reader, Wakeup& wakeup,
+                                 int domain, double seconds, const std::atomic<bool>& stop);
+// The same, decoded.
 Fleet awaitSetup(eprosima::fastdds::dds::DataReader* reader, Wakeup& wakeup, int domain,
                  double seconds, const std::atomic<bool>& stop);
 

@@ -7,8 +7,13 @@
 int main(int argc, char** argv) {
   CLI::App app{"corca-simhost: the clock and referee of a corca run over DDS"};
   corca::simhost::SimHostOptions options;
-  app.add_flag("--realtime", options.realtime,
-               "Pace steps at dt of wall-clock time instead of as fast as the agents go");
+  auto* realtime =
+      app.add_flag("--realtime", options.realtime,
+                   "Pace steps at dt of wall-clock time instead of as fast as the agents go");
+  app.add_option("--speed", options.speed,
+                 "With --realtime: F times faster than real time (a step every dt / F)")
+      ->check(CLI::PositiveNumber)
+      ->needs(realtime);
   app.add_flag("--tolerate-loss", options.tolerateLoss,
                "Keep going when an agent process vanishes; its agents become static obstacles");
   app.add_option("--result", options.resultPath, "Also write the result line to this file");

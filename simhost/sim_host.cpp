@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <iostream>
@@ -82,7 +83,12 @@ class SimHost {
     for (const AgentTask& t : fleet_.tasks) goals.push_back(t.goal);
     monitor_.emplace(fleet_.world->grid, params, goals);
     book_.emplace(params, fleet_.plan);
+    // Where everyone is before the first bundle: a process lost before it sent one stands here.
     states_.assign(agents_, AgentState{});
+    for (std::size_t i = 0; i < agents_; ++i) {
+      states_[i].id = static_cast<std::int32_t>(i);
+      states_[i].position = fleet_.tasks[i].start;
+    }
     phases_.assign(agents_, 0);
 
     idl::Ready ready;
@@ -106,7 +112,8 @@ class SimHost {
     while (!abort && !monitor_->finished() && !stop_) {
       if (options_.realtime) {
         std::this_thread::sleep_until(
-            start + std::chrono::duration<double>(static_cast<double>(step) * params.dt));
+            start +
+            std::chrono::duration<double>(static_cast<double>(step) * params.dt / options_.speed));
       }
       publishTick(step, false, "");
       abort = collect(step + 1);
@@ -185,8 +192,15 @@ class SimHost {
     for (;;) {
       for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
         if (bundle.step() < step) continue;
-        inbox_[bundle.step()][bundle.first_agent()] = std::move(bundle);
+        const Process* p = processOf(bundle.first_agent());
+        if (!p) continue;
+        const Prefix from = dds::writerPrefix(info);
+        if (p->prefix == from)
+          inbox_[bundle.step()][bundle.first_agent()] = std::move(bundle);
+        else
+          strangers_[bundle.first_agent()] = {from, std::move(bundle)};
       }
+      admitRestarts(step);
       auto& got = inbox_[step];
       std::vector<std::size_t> late;
       for (std::size_t i = 0; i < processes_.size(); ++i)
@@ -228,6 +242,69 @@ class SimHost {
     }
     countConflicts(inbox_[step]);
     return std::nullopt;
+  }
+
+  // The process hosting the block that starts at `first` (processes_ is sorted by first).
+  Process* processOf(std::int32_t first) {
+    const auto at = std::lower_bound(processes_.begin(), processes_.end(), first,
+                                     [](const Process& p, std::int32_t f) { return p.first < f; });
+    return at != processes_.end() && at->first == first ? &*at : nullptr;
+  }
+
+  // A process restarted mid-run (its ready note comes from a new participant) takes over its
+  // block once the one it replaces is gone: lost, or its participant gone from discovery. Until
+  // then it may be a duplicate, and the ticks keep naming the old one. Taken back at step k > 0,
+  // it has none of step k's bundles, so its agents stand still for that step (a ghost bundle)
+  // and it steps with everyone from the tick of step k on; at step 0 its own first bundle counts.
+  void admitRestarts(std::int64_t step) {
+    for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader_)) {
+      if (note.first_agent() < 0) continue;
+      const Process* p = processOf(note.first_agent());
+      const std::string who = dds::blockName(note.first_agent(), note.agent_count()) + " (pid " +
+                              std::to_string(note.pid()) + ")";
+      if (note.run_id() != fleet_.runId || !p || p->count != note.agent_count()) {
+        spdlog::warn("ignoring {}: not a process of run {}", who, fleet_.runId);
+        continue;
+      }
+      const Prefix from = dds::writerPrefix(info);
+      if (p->prefix == from) continue;  // its note again
+      spdlog::info("{} announced itself: a restart, or a duplicate", who);
+      restarts_[note.first_agent()] = {from, note.pid()};
+    }
+    for (auto it = restarts_.begin(); it != restarts_.end();) {
+      Process& p = *processOf(it->first);
+      bool replaced = p.lost;
+      {
+        std::lock_guard lock(lostMutex_);
+        replaced = replaced || goneSince_.count(p.prefix) > 0;
+      }
+      if (!replaced) {
+        ++it;
+        continue;
+      }
+      p.prefix = it->second.first;
+      p.pid = it->second.second;
+      std::vector<std::int32_t> ids;
+      for (std::int32_t id = p.first; id < p.first + p.count; ++id) ids.push_back(id);
+      if (p.lost) {
+        p.lost = false;
+        std::erase_if(lost_,
+                      [&](std::int32_t id) { return id >= p.first && id < p.first + p.count; });
+      }
+      rejoined_.insert(rejoined_.end(), ids.begin(), ids.end());
+      spdlog::warn("{} back (pid {}) at step {}", idList(ids), p.pid, step);
+      auto& got = inbox_[step];
+      const auto early = strangers_.find(p.first);
+      if (early != strangers_.end() && early->second.first == p.prefix &&
+          early->second.second.step() == step) {
+        got[p.first] = std::move(early->second.second);
+      } else if (step > 0) {
+        got.erase(p.first);
+        got[p.first] = ghostBundle(p, step);
+      }
+      strangers_.erase(p.first);
+      it = restarts_.erase(it);
+    }
   }
 
   // A lost process's agents stand where they were last seen, so the others keep stepping.
@@ -290,6 +367,8 @@ class SimHost {
         tick.process_first().push_back(p.first);
         tick.process_count().push_back(p.count);
         tick.bundles_due().push_back(due);
+        tick.process_guid().insert(tick.process_guid().end(), p.prefix.value,
+                                   p.prefix.value + p.prefix.size);
       }
       inbox_.erase(inbox_.begin(), inbox_.lower_bound(step));
     }
@@ -355,6 +434,8 @@ class SimHost {
     result.set_startup_s(startupSeconds_);
     result.set_corridor_conflicts(corridorConflicts_);
     for (std::int32_t id : lost_) result.add_lost_agents(id);
+    std::sort(rejoined_.begin(), rejoined_.end());
+    for (std::int32_t id : rejoined_) result.add_rejoined_agents(id);
     if (abort || reason == "arrived_except_lost") {
       result.set_stop_reason(reason);
       result.set_success(false);
@@ -398,6 +479,11 @@ class SimHost {
   std::mutex lostMutex_;
   std::map<Prefix, Clock::time_point> goneSince_;  // participants gone and not back
   std::vector<std::int32_t> lost_;
+  std::vector<std::int32_t> rejoined_;  // once per restart of their process
+  // Restarted processes waiting to take over their block: first agent -> participant, pid.
+  std::map<std::int32_t, std::pair<Prefix, std::int32_t>> restarts_;
+  // The latest bundle per block from a participant that does not host it (yet).
+  std::map<std::int32_t, std::pair<Prefix, idl::StateBundle>> strangers_;
   std::int32_t corridorConflicts_ = 0;
   Clock::time_point processStart_ = Clock::now();
   double startupSeconds_ = 0.0;

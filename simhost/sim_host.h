@@ -16,6 +16,7 @@ namespace corca::simhost {
 struct SimHostOptions {
   dds::ProcessFlags process;
   bool realtime = false;      // pace ticks at dt of wall clock instead of as fast as possible
+  double speed = 1.0;         // with realtime: a tick every dt / speed
   bool tolerateLoss = false;  // a lost process's agents become static obstacles
   std::string resultPath;     // also write the result line here
   std::string recordPath;     // write the run record here (io/proto/record.proto)

@@ -26,6 +26,18 @@ AgentBlock::AgentBlock(std::shared_ptr<const StaticWorld> world,
   }
 }
 
+void AgentBlock::resume(const std::vector<Vec2>& fleetPositions) {
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const auto id = static_cast<std::size_t>(agents_[i].id());
+    if (id >= fleetPositions.size()) throw std::invalid_argument("resume: no position for agent");
+    positions_[i] = fleetPositions[id];
+    velocities_[i] = Vec2::Zero();
+    agents_[i].resumeAt(*world_, positions_[i]);
+    decisions_[i] = Decision{};
+    decisions_[i].waypoint = agents_[i].goal();
+  }
+}
+
 AgentState AgentBlock::stateOf(std::size_t local, std::int64_t step) const {
   const Decision& d = decisions_[local];
   AgentState s;

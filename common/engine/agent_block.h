@@ -45,6 +45,11 @@ class AgentBlock {
   // published after step `step`), then moves them all: p += v dt.
   void step(std::int64_t step, LocalBus& bus);
 
+  // A restarted process takes its agents back where the rest of the fleet last saw them
+  // (`fleetPositions`, indexed by agent id), standing still, each on its route leg nearest to
+  // there. Their memory (tokens, drift, fallback) starts afresh, as at the start of a run.
+  void resume(const std::vector<Vec2>& fleetPositions);
+
   // What the block publishes after `step` (0: the initial states, before any move).
   std::vector<AgentState> states(std::int64_t step) const;
   std::vector<CorridorToken> tokens() const;

@@ -59,6 +59,13 @@ class Agent {
   // The corridor whose tokens to deliver next step (-1: none).
   int corridorOfInterest() const { return corridors_.corridorOfInterest(); }
   const CorridorTracker& corridorTracker() const { return corridors_; }
+  // A restarted agent process knows its plan but not how far along it was: continue from the
+  // route leg nearest to `position` instead of going back to the start, with the corridors
+  // behind it done.
+  void resumeAt(const StaticWorld& world, const Vec2& position) {
+    waypoints_.resumeNear(position);
+    if (behaviour_.dependencies) corridors_.resumeAt(world, position);
+  }
 
   Decision decide(const StaticWorld& world, std::int64_t step, const SelfState& self,
                   const Inbox& inbox);

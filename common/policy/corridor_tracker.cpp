@@ -24,6 +24,32 @@ CorridorTracker::CorridorTracker(std::int32_t agent, const AgentPlan& plan)
   }
 }
 
+void CorridorTracker::resumeAt(const StaticWorld& world, const Vec2& position) {
+  progress_ = 0;
+  double bestSq = -1.0;
+  for (std::size_t j = 0; j < guidance_.size(); ++j) {
+    // Later cells win ties: the agent was on its way, not at the start.
+    const double d = absSq(world.grid.centre(guidance_[j]) - position);
+    if (bestSq < 0.0 || d <= bestSq) {
+      bestSq = d;
+      progress_ = j;
+    }
+  }
+  progressCell_ = Cell{-1, -1};
+  next_ = 0;
+  while (next_ < traversals_.size() &&
+         static_cast<std::size_t>(traversals_[next_].lastPathIndex) < progress_)
+    ++next_;
+  phase_ = Phase::kIdle;
+  granted_ = false;
+  claimStep_ = 0;
+  if (next_ < traversals_.size() &&
+      world.corridors.corridorAt(world.grid.cellAt(position)) == traversals_[next_].corridor) {
+    phase_ = Phase::kInside;
+    claimStep_ = -1;
+  }
+}
+
 int CorridorTracker::corridorOfInterest() const {
   return next_ < traversals_.size() ? traversals_[next_].corridor : -1;
 }

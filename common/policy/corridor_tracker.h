@@ -31,6 +31,11 @@ class CorridorTracker {
                  bool parkedAtGoal, const std::vector<CorridorToken>& tokens,
                  const std::vector<const AgentState*>& neighbours);
 
+  // A restarted agent at `position`: progress is where its guidance path passes nearest, the
+  // corridors behind that are done, and one it stands in is held ahead of every claim, as at
+  // the start of a run.
+  void resumeAt(const StaticWorld& world, const Vec2& position);
+
   // The corridor whose tokens this agent needs (-1: none right now).
   int corridorOfInterest() const;
   // Every corridor this agent may ever claim, for subscriptions.

@@ -32,6 +32,20 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   if (!lineOfSight(world.grid, position, current(), world.params.radius)) repair(world, position);
 }
 
+void WaypointFollower::resumeNear(const Vec2& point) {
+  next_ = 0;
+  double bestSq = absSq(waypoints_[0] - point);
+  for (std::size_t j = 1; j < waypoints_.size(); ++j) {
+    const double d = distSqPointSegment(waypoints_[j - 1], waypoints_[j], point);
+    if (d < bestSq) {
+      bestSq = d;
+      next_ = j;
+    }
+  }
+  checkedCell_ = Cell{-1, -1};
+  checkedIndex_ = static_cast<std::size_t>(-1);
+}
+
 void WaypointFollower::skipTowards(const Vec2& point) {
   std::size_t best = next_;
   double bestSq = absSq(waypoints_[next_] - point);

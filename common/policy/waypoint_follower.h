@@ -27,6 +27,10 @@ class WaypointFollower {
   // After a fallback moved the agent to `point` on its route: aim at the end of the route leg
   // nearest to `point`, so the agent does not go back for waypoints it has passed.
   void skipTowards(const Vec2& point);
+  // A restarted agent that knows only where it is: aim at the end of the route leg nearest to
+  // `point`, the first leg included (skipTowards looks only ahead of the current waypoint).
+  // Line-of-sight repair then finds the way if that end is out of sight.
+  void resumeNear(const Vec2& point);
 
  private:
   void repair(const StaticWorld& world, const Vec2& position);

@@ -4,6 +4,7 @@
 #include <google/protobuf/text_format.h>
 #include <google/protobuf/util/json_util.h>
 #include <signal.h>
+#include <spdlog/fmt/fmt.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -45,6 +46,7 @@ struct LaunchFlags {
   std::string plan;
   int agentsPerProcess = 1;
   bool realtime = false;
+  double speed = 1.0;
   bool tolerateLoss = false;
   bool json = false;
   std::string resultPath;
@@ -130,7 +132,8 @@ class Launch {
     if (!flags_.plan.empty()) coordinator.insert(coordinator.end(), {"--plan", flags_.plan});
     std::vector<std::string> simhost = {siblingProgram("corca-simhost"), "--result",
                                         (logs_ / "result.json").string()};
-    if (flags_.realtime) simhost.push_back("--realtime");
+    if (flags_.realtime)
+      simhost.insert(simhost.end(), {"--realtime", "--speed", fmt::format("{:g}", flags_.speed)});
     std::string recordPath = flags_.record;
     if (recordPath.empty() && !flags_.picture.empty()) recordPath = (logs_ / "run.rec").string();
     if (!recordPath.empty()) {
@@ -300,7 +303,11 @@ Command addLaunchCommand(CLI::App& parent) {
       ->check(kPositiveInteger);
   c.app->add_option("--plan", flags->plan, "Hand out this `corca plan` file instead of planning")
       ->check(CLI::ExistingFile);
-  c.app->add_flag("--realtime", flags->realtime, "Pace steps at dt of wall-clock time");
+  auto* realtime =
+      c.app->add_flag("--realtime", flags->realtime, "Pace steps at dt of wall-clock time");
+  c.app->add_option("--speed", flags->speed, "With --realtime: F times faster than real time")
+      ->check(CLI::PositiveNumber)
+      ->needs(realtime);
   c.app->add_flag("--tolerate-loss", flags->tolerateLoss,
                   "Keep going when an agent process vanishes (its agents become obstacles)");
   c.app->add_flag("--json", flags->json, "Print the result as one JSON line");

@@ -1,0 +1,53 @@
+#include "dds/setup_cache.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "common/map/input_error.h"
+#include "io/proto/setup.pb.h"
+
+namespace corca::dds {
+
+void saveSetup(const std::string& path, const idl::FleetSetup& setup) {
+  proto::SetupCache cache;
+  cache.set_version(CORCA_VERSION);
+  cache.set_run_id(setup.run_id());
+  cache.set_map_name(setup.map_name());
+  cache.set_scen_name(setup.scen_name());
+  cache.set_map_text(setup.map_text());
+  cache.set_plan(std::string(setup.plan().begin(), setup.plan().end()));
+  cache.set_agents(setup.agents());
+  const std::string temporary = path + ".partial";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out || !cache.SerializeToOstream(&out) || !out.flush())
+      throw std::runtime_error(path + ": cannot write the setup cache");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) throw std::runtime_error(path + ": cannot write the setup cache: " + error.message());
+}
+
+std::optional<idl::FleetSetup> loadSetup(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot read the setup cache");
+  proto::SetupCache cache;
+  if (!cache.ParseFromIstream(&in) || cache.run_id().empty() || cache.plan().empty())
+    throw InputError(path, 0,
+                     "not a corca setup cache (written by corca-agent --setup-cache); remove it "
+                     "to wait for the coordinator instead");
+  idl::FleetSetup setup;
+  setup.run_id(cache.run_id());
+  setup.map_name(cache.map_name());
+  setup.scen_name(cache.scen_name());
+  setup.map_text(cache.map_text());
+  setup.plan(std::vector<std::uint8_t>(cache.plan().begin(), cache.plan().end()));
+  setup.agents(cache.agents());
+  return setup;
+}
+
+}  // namespace corca::dds

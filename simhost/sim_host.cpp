@@ -293,14 +293,16 @@ class SimHost {
       }
       rejoined_.insert(rejoined_.end(), ids.begin(), ids.end());
       spdlog::warn("{} back (pid {}) at step {}", idList(ids), p.pid, step);
+      // A bundle of this step already there (the old process's last, or a ghost for a lost one)
+      // has been delivered to the others and stands.
       auto& got = inbox_[step];
-      const auto early = strangers_.find(p.first);
-      if (early != strangers_.end() && early->second.first == p.prefix &&
-          early->second.second.step() == step) {
-        got[p.first] = std::move(early->second.second);
-      } else if (step > 0) {
-        got.erase(p.first);
-        got[p.first] = ghostBundle(p, step);
+      if (!got.count(p.first)) {
+        const auto early = strangers_.find(p.first);
+        if (early != strangers_.end() && early->second.first == p.prefix &&
+            early->second.second.step() == step)
+          got[p.first] = std::move(early->second.second);
+        else if (step > 0)
+          got[p.first] = ghostBundle(p, step);
       }
       strangers_.erase(p.first);
       it = restarts_.erase(it);

@@ -275,7 +275,11 @@ def summary(table, algos, ablation, cpu_lines, runs):
                                  if inst else "-")
                 out.append("| " + " | ".join(cells) + " |")
 
-    mapf = order({r["algo"] for r in runs if "mapf_calls" in r}, KNOWN_ALGOS)
+    # Newer result lines carry mapf_calls (0) for every algorithm; only the fallback variants
+    # make calls, and only their runs belong in the table and the solve-time mean.
+    mapf = order({r["algo"] for r in runs if r["algo"].endswith("-mapf") and "mapf_calls" in r},
+                 KNOWN_ALGOS)
+    mapf_runs = [r for r in runs if r["algo"] in mapf]
     out += ["", "## Mean MAPF calls per instance", ""]
     if not mapf:
         out.append("No result line carries `mapf_calls` (the -MAPF variants `orca-mapf`, "
@@ -299,8 +303,8 @@ def summary(table, algos, ablation, cpu_lines, runs):
                         cell += f" ({paper})"
                     cells.append(cell)
             out.append("| " + " | ".join(cells) + " |")
-        failed = [r for r in runs if r.get("mapf_failed")]
-        solve = mean(r.get("mapf_solve_ms") for r in runs if "mapf_solve_ms" in r)
+        failed = [r for r in mapf_runs if r.get("mapf_failed")]
+        solve = mean(r.get("mapf_solve_ms") for r in mapf_runs if "mapf_solve_ms" in r)
         out += ["", f"Runs with a failed MAPF call: {len(failed)}; mean MAPF solve time per run "
                     f"{fmt(solve, 1)} ms."]
     return "\n".join(out) + "\n"

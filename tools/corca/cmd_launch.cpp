@@ -101,6 +101,7 @@ class Launch {
   explicit Launch(const LaunchFlags& flags) : flags_(flags) {}
 
   int run() {
+    const auto launched = Clock::now();
     const Params params = flags_.params.resolve();
     const Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
     if (!flags_.plan.empty()) {
@@ -149,6 +150,8 @@ class Launch {
     names_.push_back("corca-simhost");
     const std::size_t simhostIndex = group_.start(
         withBus(simhost), (logs_ / "simhost.out").string(), (logs_ / "simhost.log").string());
+    // The sim host times from its own start; what the user waits for starts here.
+    const double beforeSimHost = std::chrono::duration<double>(Clock::now() - launched).count();
     const std::string agentProgram = siblingProgram("corca-agent");
     for (int first = 0; first < agents; first += flags_.agentsPerProcess) {
       const int last = std::min(agents, first + flags_.agentsPerProcess) - 1;
@@ -225,6 +228,7 @@ class Launch {
       return kExitRuntime;
     }
     result.set_agent_peak_rss_mb(static_cast<double>(peakRssKb) / 1024.0);
+    result.set_startup_s(result.startup_s() + beforeSimHost);
     result.set_runtime_cpu_s(cpuSeconds);
     const std::string line = io::toJson(result);
     if (!flags_.resultPath.empty()) io::writeTextFile(flags_.resultPath, line + "\n");

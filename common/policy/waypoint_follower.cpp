@@ -33,15 +33,9 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
 }
 
 void WaypointFollower::resumeNear(const Vec2& point) {
+  // From the first waypoint on, skipTowards considers every leg.
   next_ = 0;
-  double bestSq = absSq(waypoints_[0] - point);
-  for (std::size_t j = 1; j < waypoints_.size(); ++j) {
-    const double d = distSqPointSegment(waypoints_[j - 1], waypoints_[j], point);
-    if (d < bestSq) {
-      bestSq = d;
-      next_ = j;
-    }
-  }
+  skipTowards(point);
   checkedCell_ = Cell{-1, -1};
   checkedIndex_ = static_cast<std::size_t>(-1);
 }

@@ -92,11 +92,15 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
     // Step aside from the pusher's line at the pusher's speed. Copying its velocity, as the paper
     // does, carries waiting agents ahead of it; at a corridor mouth that walks them into the
     // barrier and jams the agent that was granted the corridor.
+    // Where a wall leaves no room beside (a one-cell aisle), back away ahead of the pusher as
+    // the paper does: standing still there blocks the only way through.
     const Vec2 along = strongest->preferredVelocity;
     const double speed = along.norm();
     const Vec2 unit = along / speed;
     Vec2 side(-unit.y(), unit.x());
     if (side.dot(position - strongest->position) < 0.0) side = -side;
+    const Vec2 beside = position + 2.0 * world.params.velocityRadius() * side;
+    if (world.grid.blocked(world.grid.cellAt(beside))) return along;
     return speed * side;
   }
   return world.params.driftAlpha * towards(world, position, *driftOrigin_, true);

@@ -1,10 +1,20 @@
 #include "common/policy/waypoint_follower.h"
 
+#include <algorithm>
+
 #include "common/planning/grid_search.h"
 #include "common/planning/line_of_sight.h"
 #include "common/planning/string_pull.h"
 
 namespace corca {
+namespace {
+
+// A check also tests this much more than the radius, so that most later steps can skip it.
+constexpr double kCheckSlack = 0.1;
+// A leg that only just clears a wall is re-checked after moves off it this small (m).
+constexpr double kGrazingTolerance = 0.005;
+
+}  // namespace
 
 WaypointFollower::WaypointFollower(std::vector<Vec2> waypoints) : waypoints_(std::move(waypoints)) {
   // The first waypoint is the start itself; aim at the one after it.
@@ -23,20 +33,40 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   }
   if (!repairLineOfSight) return;
 
-  const Cell cell = world.grid.cellAt(position);
-  if (cell == checkedCell_ && next_ == checkedIndex_) return;
-  checkedCell_ = cell;
+  if (!needsCheck(position)) return;
+  checkedAt_ = position;
   checkedIndex_ = next_;
   // The true radius decides "out of sight": testing with the margin would fire on every nudge
   // towards a wall. Repaired legs are pulled with the margin, as the plan's were.
-  if (!lineOfSight(world.grid, position, current(), world.params.radius)) repair(world, position);
+  const double r = world.params.radius;
+  if (lineOfSight(world.grid, position, current(), r + kCheckSlack)) {
+    checkedSlack_ = kCheckSlack;
+  } else if (lineOfSight(world.grid, position, current(), r)) {
+    checkedSlack_ = 0.0;  // grazing a wall: any move off the leg may break it
+  } else {
+    repair(world, position);
+    checkedSlack_ = 0.0;
+  }
+}
+
+bool WaypointFollower::needsCheck(const Vec2& position) const {
+  if (next_ != checkedIndex_) return true;
+  // Every point of the leg from `position` lies within `offset` of the checked leg: the lateral
+  // distance while the agent has moved forward along it, the whole move otherwise.
+  const Vec2 moved = position - checkedAt_;
+  const Vec2 leg = current() - checkedAt_;
+  const double legSq = absSq(leg);
+  const double along = moved.dot(leg);
+  double offsetSq = absSq(moved);
+  if (legSq > 0.0 && along >= 0.0 && along <= legSq) offsetSq -= along * along / legSq;
+  const double slack = std::max(checkedSlack_, kGrazingTolerance);
+  return offsetSq >= slack * slack;
 }
 
 void WaypointFollower::resumeNear(const Vec2& point) {
   // From the first waypoint on, skipTowards considers every leg.
   next_ = 0;
   skipTowards(point);
-  checkedCell_ = Cell{-1, -1};
   checkedIndex_ = static_cast<std::size_t>(-1);
 }
 

@@ -38,8 +38,14 @@ class WaypointFollower {
   std::vector<Vec2> waypoints_;
   std::size_t next_ = 0;
   std::size_t repairs_ = 0;
-  // Sight is re-checked only when the agent changes cell or its waypoint changes.
-  Cell checkedCell_{-1, -1};
+  // Whether the current leg may have lost sight since it was last checked at `checkedAt_`.
+  bool needsCheck(const Vec2& position) const;
+
+  // Sight is re-checked when the waypoint changes, or when the agent has moved off the checked
+  // leg by as much as the clearance that check found (`checkedSlack_`): moving along a clear leg
+  // towards its waypoint keeps it clear, so most steps need no test at all.
+  Vec2 checkedAt_ = Vec2::Zero();
+  double checkedSlack_ = 0.0;
   std::size_t checkedIndex_ = static_cast<std::size_t>(-1);
 };
 

@@ -84,5 +84,25 @@ TEST(CorcaScenario, PlainOrcaDoesNotYield) {
             1e-9);
 }
 
+// Warehouse aisles: one-cell aisles meet at one-cell crossings. An agent waiting for the aisle
+// another one is leaving stands in the crossing that agent must pass; with no room beside it,
+// it has to back away or both are stuck face to face.
+TEST(CorcaScenario, AgentWaitingInAOneCellAisleBacksAwayForTheOneLeaving) {
+  const Grid grid = test::gridFromRows({
+      "@@@@@@@@@@@@@@",
+      "@@@@@@@.@@@@@@",
+      "@@@@@@@.@@@@@@",
+      "@............@",
+      "@@@@@@@.@@@@@@",
+      "@@@@@@@.@@@@@@",
+      "@@@@@@@@@@@@@@",
+  });
+  // The first leaves the west aisle at the crossing and turns north; the second comes from the
+  // east, reaches the crossing first and waits there for the west aisle.
+  const std::vector<AgentTask> tasks = {{grid.centre({1, 3}), grid.centre({7, 1}), 2},
+                                        {grid.centre({10, 3}), grid.centre({1, 3}), 3}};
+  EXPECT_EQ(runToEnd(grid, Algorithm::kCorca, tasks), StopReason::kSolved);
+}
+
 }  // namespace
 }  // namespace corca

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <unordered_map>
 
 #include "common/planning/open_list.h"
 
@@ -39,23 +40,30 @@ std::vector<int> bfsDistances(const Grid& grid, Cell source) {
 
 std::optional<std::vector<Cell>> shortestPath4(const Grid& grid, Cell start, Cell goal) {
   if (grid.blocked(start) || grid.blocked(goal)) return std::nullopt;
-  const std::size_t n = static_cast<std::size_t>(grid.cellCount());
-  std::vector<int> g(n, kUnreachable);
-  std::vector<int> parent(n, -1);
-  std::vector<std::uint8_t> closed(n, 0);
+  // Repairs search from an agent's cell to a waypoint a few cells away: keeping only the cells
+  // reached, instead of arrays the size of the map, saves clearing 40,000 cells on warehouse for
+  // a search that touches fifty.
+  struct Node {
+    int g = kUnreachable;
+    int parent = -1;
+    bool closed = false;
+  };
+  std::unordered_map<int, Node> nodes;
+  nodes.reserve(256);
   std::vector<Entry> open;
 
   const int startIndex = grid.index(start);
   const int goalIndex = grid.index(goal);
-  g[startIndex] = 0;
+  nodes[startIndex].g = 0;
   open.push_back({manhattan(start, goal), 0, startIndex});
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), expandsLater<int>);
     const Entry top = open.back();
     open.pop_back();
     // Improved cells are pushed again rather than re-keyed; the outdated copies are dropped here.
-    if (closed[top.cell] != 0 || top.g != g[top.cell]) continue;
-    closed[top.cell] = 1;
+    Node& node = nodes[top.cell];
+    if (node.closed || top.g != node.g) continue;
+    node.closed = true;
     if (top.cell == goalIndex) break;
     const Cell c = grid.cellOf(top.cell);
     for (const Cell& o : kFourNeighbourOffsets) {
@@ -63,18 +71,20 @@ std::optional<std::vector<Cell>> shortestPath4(const Grid& grid, Cell start, Cel
       if (grid.blocked(nb)) continue;
       const int ni = grid.index(nb);
       const int ng = top.g + 1;
-      if (closed[ni] != 0 || (g[ni] != kUnreachable && g[ni] <= ng)) continue;
-      g[ni] = ng;
-      parent[ni] = top.cell;
+      Node& next = nodes[ni];
+      if (next.closed || (next.g != kUnreachable && next.g <= ng)) continue;
+      next.g = ng;
+      next.parent = top.cell;
       open.push_back({ng + manhattan(nb, goal), ng, ni});
       std::push_heap(open.begin(), open.end(), expandsLater<int>);
     }
   }
-  if (closed[goalIndex] == 0) return std::nullopt;
+  const auto reached = nodes.find(goalIndex);
+  if (reached == nodes.end() || !reached->second.closed) return std::nullopt;
 
   std::vector<Cell> path;
-  path.reserve(static_cast<std::size_t>(g[goalIndex]) + 1);
-  for (int i = goalIndex; i != -1; i = parent[i]) path.push_back(grid.cellOf(i));
+  path.reserve(static_cast<std::size_t>(reached->second.g) + 1);
+  for (int i = goalIndex; i != -1; i = nodes[i].parent) path.push_back(grid.cellOf(i));
   std::reverse(path.begin(), path.end());
   return path;
 }

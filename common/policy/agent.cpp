@@ -2,8 +2,9 @@
 
 #include <algorithm>
 
-namespace corca {
+#include "common/planning/line_of_sight.h"
 
+namespace corca {
 Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour)
     : id_(id),
       goal_(std::move(goal)),
@@ -92,15 +93,19 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
     // Step aside from the pusher's line at the pusher's speed. Copying its velocity, as the paper
     // does, carries waiting agents ahead of it; at a corridor mouth that walks them into the
     // barrier and jams the agent that was granted the corridor.
-    // Where a wall leaves no room beside (a one-cell aisle), back away ahead of the pusher as
-    // the paper does: standing still there blocks the only way through.
+    // In a one-cell aisle (walls on both sides) back away ahead of the pusher as the paper
+    // does: standing still there blocks the only way through. Only there: beside a single wall,
+    // backing away lets a pusher that goes the same way drive the agent far from its corridor.
     const Vec2 along = strongest->preferredVelocity;
     const double speed = along.norm();
     const Vec2 unit = along / speed;
     Vec2 side(-unit.y(), unit.x());
     if (side.dot(position - strongest->position) < 0.0) side = -side;
-    const Vec2 beside = position + 2.0 * world.params.velocityRadius() * side;
-    if (world.grid.blocked(world.grid.cellAt(beside))) return along;
+    const double body = 2.0 * world.params.velocityRadius();
+    const auto roomTowards = [&](const Vec2& dir) {
+      return lineOfSight(world.grid, position, position + body * dir, world.params.radius);
+    };
+    if (!roomTowards(side) && !roomTowards(-side)) return along;
     return speed * side;
   }
   return world.params.driftAlpha * towards(world, position, *driftOrigin_, true);

@@ -56,8 +56,10 @@ class Agent {
 
   std::int32_t id() const { return id_; }
   const Vec2& goal() const { return goal_; }
-  // The corridor whose tokens to deliver next step (-1: none).
+  // The corridor it deals with next (-1: none left).
   int corridorOfInterest() const { return corridors_.corridorOfInterest(); }
+  // The corridor whose tokens to deliver next step (-1: none).
+  int corridorToHear() const { return corridors_.corridorToHear(); }
   const CorridorTracker& corridorTracker() const { return corridors_; }
   // A restarted agent process knows its plan but not how far along it was: continue from the
   // route leg nearest to `position` instead of going back to the start, with the corridors

@@ -36,8 +36,11 @@ class CorridorTracker {
   // the start of a run.
   void resumeAt(const StaticWorld& world, const Vec2& position);
 
-  // The corridor whose tokens this agent needs (-1: none right now).
+  // The corridor this agent deals with next (-1: none left).
   int corridorOfInterest() const;
+  // The corridor whose tokens to deliver next step (-1: none). An agent that has not started
+  // claiming never reads tokens, and most agents most of the time are in that phase.
+  int corridorToHear() const { return phase_ == Phase::kIdle ? -1 : corridorOfInterest(); }
   // Every corridor this agent may ever claim, for subscriptions.
   std::vector<int> corridorsUsed() const;
   const Traversal* current() const {

@@ -11,6 +11,8 @@ namespace {
 
 // A check also tests this much more than the radius, so that most later steps can skip it.
 constexpr double kCheckSlack = 0.1;
+// Steps in one cell after which an agent counts as held up.
+constexpr int kHeldUpSteps = 20;
 // A leg that only just clears a wall is re-checked after moves off it this small (m).
 constexpr double kGrazingTolerance = 0.005;
 
@@ -33,7 +35,14 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   }
   if (!repairLineOfSight) return;
 
-  if (!needsCheck(position)) return;
+  const Cell cell = world.grid.cellAt(position);
+  if (cell != checkedCell_) {
+    checkedCell_ = cell;
+    stepsInCell_ = 0;
+  } else if (next_ == checkedIndex_ &&
+             (++stepsInCell_ < kHeldUpSteps || !movedOffCheckedLeg(position))) {
+    return;
+  }
   checkedAt_ = position;
   checkedIndex_ = next_;
   // The true radius decides "out of sight": testing with the margin would fire on every nudge
@@ -49,8 +58,7 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   }
 }
 
-bool WaypointFollower::needsCheck(const Vec2& position) const {
-  if (next_ != checkedIndex_) return true;
+bool WaypointFollower::movedOffCheckedLeg(const Vec2& position) const {
   // Every point of the leg from `position` lies within `offset` of the checked leg: the lateral
   // distance while the agent has moved forward along it, the whole move otherwise.
   const Vec2 moved = position - checkedAt_;
@@ -67,6 +75,7 @@ void WaypointFollower::resumeNear(const Vec2& point) {
   // From the first waypoint on, skipTowards considers every leg.
   next_ = 0;
   skipTowards(point);
+  checkedCell_ = Cell{-1, -1};
   checkedIndex_ = static_cast<std::size_t>(-1);
 }
 

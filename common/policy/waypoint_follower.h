@@ -39,11 +39,15 @@ class WaypointFollower {
   std::size_t next_ = 0;
   std::size_t repairs_ = 0;
   // Whether the current leg may have lost sight since it was last checked at `checkedAt_`.
-  bool needsCheck(const Vec2& position) const;
+  bool movedOffCheckedLeg(const Vec2& position) const;
 
-  // Sight is re-checked when the waypoint changes, or when the agent has moved off the checked
-  // leg by as much as the clearance that check found (`checkedSlack_`): moving along a clear leg
-  // towards its waypoint keeps it clear, so most steps need no test at all.
+  // Sight is re-checked when the agent changes cell or its waypoint changes, and, once it has
+  // stayed in one cell for a while (held up), when it has moved off the checked leg by as much
+  // as the clearance that check found (`checkedSlack_`): an agent pushed along a wall inside one
+  // cell can lose sight of an opening without changing cell. Agents that keep moving are left
+  // to the cell test: re-routing them at every lateral nudge in a crowd does more harm.
+  Cell checkedCell_{-1, -1};
+  int stepsInCell_ = 0;
   Vec2 checkedAt_ = Vec2::Zero();
   double checkedSlack_ = 0.0;
   std::size_t checkedIndex_ = static_cast<std::size_t>(-1);

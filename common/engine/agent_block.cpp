@@ -94,7 +94,7 @@ FallbackStats AgentBlock::fallbackStats() const {
 void AgentBlock::step(std::int64_t step, LocalBus& bus) {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     bus.deliver(positions_[i], agents_[i].id(), inbox_.states);
-    bus.deliverTokens(agents_[i].corridorToHear(), inbox_.tokens);
+    inbox_.claims = agents_[i].corridorToHear() >= 0 ? &bus : nullptr;
     bus.deliverFallback(agents_[i].id(), positions_[i], inbox_.fallback);
     decisions_[i] =
         agents_[i].decide(*world_, step, SelfState{positions_[i], velocities_[i]}, inbox_);

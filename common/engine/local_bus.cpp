@@ -15,15 +15,34 @@ void LocalBus::publish(const CorridorToken& token) {
   tokenOutbox_.push_back(token);
 }
 
-void LocalBus::deliverTokens(int corridor, std::vector<CorridorToken>& out) const {
-  out.clear();
-  if (corridor < 0 || tokens_.empty()) return;
-  const auto first = std::lower_bound(tokens_.begin(), tokens_.end(), corridor,
-                                      [](const CorridorToken& t, int c) { return t.corridor < c; });
-  for (auto it = first; it != tokens_.end() && it->corridor == corridor; ++it) out.push_back(*it);
+std::span<const CorridorToken> LocalBus::tokensOf(int corridor) const {
+  if (corridor < 0) return {};
+  const auto byCorridor = [](const CorridorToken& a, const CorridorToken& b) {
+    return a.corridor < b.corridor;
+  };
+  CorridorToken key;
+  key.corridor = corridor;
+  const auto [first, last] = std::equal_range(tokens_.begin(), tokens_.end(), key, byCorridor);
+  return {first, last};
+}
+
+Grant LocalBus::evaluate(const CorridorToken& mine, std::int64_t step,
+                         std::int64_t batchLimitSteps) const {
+  if (mine.corridor < 0) return ClaimDigest().evaluate(mine, step, batchLimitSteps);
+  const auto c = static_cast<std::size_t>(mine.corridor);
+  if (c >= digests_.size()) {
+    digests_.resize(c + 1);
+    digestRound_.resize(c + 1, 0);
+  }
+  if (digestRound_[c] != round_) {
+    digests_[c] = ClaimDigest(tokensOf(mine.corridor), mine.corridor);
+    digestRound_[c] = round_;
+  }
+  return digests_[c].evaluate(mine, step, batchLimitSteps);
 }
 
 void LocalBus::advance() {
+  ++round_;
   tokens_.swap(tokenOutbox_);
   tokenOutbox_.clear();
   std::sort(tokens_.begin(), tokens_.end(), [](const CorridorToken& a, const CorridorToken& b) {

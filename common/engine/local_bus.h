@@ -2,17 +2,19 @@
 // to agents within reach (observation range), exactly what the DDS runtime delivers.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "common/engine/fallback_bus.h"
 #include "common/engine/static_world.h"
 #include "common/orca/neighbour_grid.h"
+#include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/messages.h"
 
 namespace corca {
 
-class LocalBus {
+class LocalBus final : public ClaimVerdicts {
  public:
   LocalBus(double width, double height, double deliveryRange);
 
@@ -27,7 +29,11 @@ class LocalBus {
   // order of publication (a DDS process publishes what arrives, as it arrives).
   void deliver(const Vec2& position, int self, std::vector<const AgentState*>& out);
   // Tokens of one corridor, whoever sent them: corridor traffic is not limited by distance.
-  void deliverTokens(int corridor, std::vector<CorridorToken>& out) const;
+  std::span<const CorridorToken> tokensOf(int corridor) const;
+  // The rule on `mine.corridor`'s delivered tokens, from a digest gathered once per corridor and
+  // step however many agents ask (claim_digest.h).
+  Grant evaluate(const CorridorToken& mine, std::int64_t step,
+                 std::int64_t batchLimitSteps) const override;
   void deliverFallback(int self, const Vec2& position, FallbackInbox& out) const {
     fallback_.deliver(self, position, out);
   }
@@ -38,6 +44,11 @@ class LocalBus {
   std::vector<AgentState> delivered_;
   std::vector<CorridorToken> tokenOutbox_;
   std::vector<CorridorToken> tokens_;  // delivered, sorted by corridor then agent
+  // Digests of tokens_ per corridor id, gathered on first use after each advance(): a cache,
+  // hence mutable; a bus serves one thread.
+  mutable std::vector<ClaimDigest> digests_;
+  mutable std::vector<std::uint64_t> digestRound_;
+  std::uint64_t round_ = 1;  // advance() calls, plus one: 0 marks a digest never gathered
   std::vector<Vec2> positions_;
   NeighbourGrid index_;
   std::vector<int> near_;

@@ -138,7 +138,7 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
   if (behaviour_.dependencies) {
     selected_.clear();
     for (const auto& [dist, s] : ranked_) selected_.push_back(s);
-    d.token = corridors_.update(world, step, self.position, parked, inbox.tokens, selected_).token;
+    d.token = corridors_.update(world, step, self.position, parked, inbox.claims, selected_).token;
   }
   walls_.clear();
   driftOrigin_.reset();
@@ -175,7 +175,7 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
     selected_.clear();
     for (const auto& [dist, s] : ranked_) selected_.push_back(s);
     const CorridorTracker::Outcome outcome =
-        corridors_.update(world, step, self.position, parked, inbox.tokens, selected_);
+        corridors_.update(world, step, self.position, parked, inbox.claims, selected_);
     d.token = outcome.token;
     wait = outcome.wait;
     if (outcome.mouth)

@@ -14,6 +14,7 @@
 #include "common/policy/corridor_tracker.h"
 #include "common/policy/fallback/fallback_controller.h"
 #include "common/policy/waypoint_follower.h"
+#include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/fallback_messages.h"
 #include "common/protocol/messages.h"
@@ -28,7 +29,7 @@ struct SelfState {
 // What the agent hears this step.
 struct Inbox {
   std::vector<const AgentState*> states;  // any order, any distance, self excluded
-  std::vector<CorridorToken> tokens;      // for the corridor it asked about last step
+  const ClaimVerdicts* claims = nullptr;  // for the corridor it asked about last step
   FallbackInbox fallback;                 // -MAPF variants (docs/fallback-protocol.md)
 };
 

@@ -122,7 +122,7 @@ bool CorridorTracker::approaching(const StaticWorld& world, const Vec2& position
 
 CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::int64_t step,
                                                  const Vec2& position, bool parkedAtGoal,
-                                                 const std::vector<CorridorToken>& tokens,
+                                                 const ClaimVerdicts* claims,
                                                  const std::vector<const AgentState*>& neighbours) {
   if (next_ >= traversals_.size()) return {};
   const Cell cell = world.grid.cellAt(position);
@@ -152,8 +152,11 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
         if (!granted_) {
           const auto batchLimit =
               static_cast<std::int64_t>(world.params.corridorBatchLimit / world.params.dt);
-          granted_ =
-              evaluateClaim(token(TokenStatus::kClaim), tokens, step, batchLimit) == Grant::kGo;
+          // No tokens at all is an empty digest: nobody else claims.
+          const CorridorToken mine = token(TokenStatus::kClaim);
+          const Grant verdict = claims ? claims->evaluate(mine, step, batchLimit)
+                                       : ClaimDigest().evaluate(mine, step, batchLimit);
+          granted_ = verdict == Grant::kGo;
         }
         // A grant is kept until the agent is through: others already wait for it.
         if (granted_) return {token(TokenStatus::kGranted), false, {}};

@@ -11,6 +11,7 @@
 #include "common/engine/static_world.h"
 #include "common/orca/obstacle_segments.h"
 #include "common/policy/agent_plan.h"
+#include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/messages.h"
 
@@ -26,9 +27,10 @@ class CorridorTracker {
     std::optional<ObstacleSegment> mouth;  // while waiting: the corridor's mouth, as a wall
   };
 
-  // `tokens`: delivered this step for corridorOfInterest(); `neighbours`: states seen this step.
+  // `claims`: verdicts on the tokens delivered this step for corridorToHear() (null: none);
+  // `neighbours`: states seen this step.
   Outcome update(const StaticWorld& world, std::int64_t step, const Vec2& position,
-                 bool parkedAtGoal, const std::vector<CorridorToken>& tokens,
+                 bool parkedAtGoal, const ClaimVerdicts* claims,
                  const std::vector<const AgentState*>& neighbours);
 
   // A restarted agent at `position`: progress is where its guidance path passes nearest, the

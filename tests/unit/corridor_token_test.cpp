@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "common/protocol/claim_digest.h"
+
 namespace corca {
 namespace {
 
@@ -123,6 +125,45 @@ TEST(CorridorToken, RandomRacesNeverPutOppositeDirectionsInsideTogether) {
     for (const Sim& s : sims)
       EXPECT_TRUE(s.done) << "trial " << trial << ": someone never got through";
   }
+}
+
+}  // namespace
+}  // namespace corca
+
+namespace corca {
+namespace {
+
+// The digest that answers claims in constant time must agree with evaluateClaim, the rule as
+// written, on every claim: random token sets with every status, both directions, own stale
+// copies, other corridors and claim steps that tie.
+TEST(ClaimDigest, AgreesWithTheRuleOnRandomTokenSets) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> agents(0, 9);
+  std::uniform_int_distribution<int> bit(0, 1);
+  std::uniform_int_distribution<int> status(0, 2);
+  std::uniform_int_distribution<int> claimStep(-1, 6);
+  std::uniform_int_distribution<int> count(0, 12);
+  int compared = 0;
+  for (int round = 0; round < 3000; ++round) {
+    std::vector<CorridorToken> seen;
+    for (int n = count(rng); n > 0; --n) {
+      CorridorToken t =
+          claim(agents(rng), bit(rng), claimStep(rng), static_cast<TokenStatus>(status(rng)));
+      if (bit(rng) == 0 && bit(rng) == 0) t.corridor = 1;
+      seen.push_back(t);
+    }
+    const ClaimDigest digest(seen, 0);
+    const std::int64_t step = 8 + bit(rng) * 20;
+    for (int agent = 0; agent < 10; ++agent) {
+      for (int direction = 0; direction < 2; ++direction) {
+        const CorridorToken mine = claim(agent, direction, claimStep(rng));
+        ASSERT_EQ(digest.evaluate(mine, step, 10), evaluateClaim(mine, seen, step, 10))
+            << "round " << round << " agent " << agent << " direction " << direction;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 3000 * 20);
 }
 
 }  // namespace

@@ -1,0 +1,62 @@
+#include "common/protocol/claim_digest.h"
+
+namespace corca {
+namespace {
+
+int slot(std::int8_t direction) {
+  return direction == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void ClaimDigest::Senders::add(std::int32_t agent) {
+  if (count == 0 || agent != one) ++count;
+  if (count == 1) one = agent;
+}
+
+void ClaimDigest::Earliest::add(const CorridorToken& t) {
+  if (!first || precedes(t, *first)) {
+    if (first && first->agent != t.agent) second = first;
+    first = t;
+  } else if (t.agent != first->agent && (!second || precedes(t, *second))) {
+    second = t;
+  }
+}
+
+const CorridorToken* ClaimDigest::Earliest::notFrom(std::int32_t agent) const {
+  if (first && first->agent != agent) return &*first;
+  return second ? &*second : nullptr;
+}
+
+ClaimDigest::ClaimDigest(std::span<const CorridorToken> seen, int corridor) {
+  for (const CorridorToken& t : seen) {
+    if (t.corridor != corridor) continue;
+    Direction& d = directions_[slot(t.direction)];
+    if (t.status != TokenStatus::kClaim) d.holding.add(t.agent);
+    if (t.status == TokenStatus::kEntered)
+      d.inside.add(t.agent);
+    else
+      d.outside.add(t);
+    if (t.status == TokenStatus::kClaim) d.claims.add(t);
+  }
+}
+
+Grant ClaimDigest::evaluate(const CorridorToken& mine, std::int64_t step,
+                            std::int64_t batchLimitSteps) const {
+  const Direction& own = directions_[slot(mine.direction)];
+  const Direction& opposite = directions_[1 - slot(mine.direction)];
+  if (opposite.holding.anyBut(mine.agent)) return Grant::kWaitOpposite;
+  // Claims are ordered by claim step first, so the earliest opposite claim is the oldest: if any
+  // opposite claim precedes this one, it does, and it is the one that may be starving.
+  const CorridorToken* oppositeClaim = opposite.claims.notFrom(mine.agent);
+  const bool earlierOppositeWaiting = oppositeClaim && precedes(*oppositeClaim, mine);
+  const bool oppositeStarving =
+      earlierOppositeWaiting && step - oppositeClaim->claimStep > batchLimitSteps;
+  const bool ownStreamInside = own.inside.anyBut(mine.agent);
+  if (earlierOppositeWaiting && (!ownStreamInside || oppositeStarving)) return Grant::kWaitOpposite;
+  const CorridorToken* ownOutside = own.outside.notFrom(mine.agent);
+  if (ownOutside && precedes(*ownOutside, mine)) return Grant::kWaitEntering;
+  return Grant::kGo;
+}
+
+}  // namespace corca

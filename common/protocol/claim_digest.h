@@ -1,0 +1,58 @@
+// The corridor-token rule (corridor_token.h) evaluated from a digest of one corridor's tokens.
+// Every claimant of a corridor receives the same tokens; when a whole crowd waits for one
+// corridor (the Gap's opening at 200 agents), checking each claim against every token costs the
+// square of the crowd per step. The digest keeps only what the rule looks at, gathered once per
+// corridor and step, and answers each claim in constant time with the same verdict.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "common/protocol/corridor_token.h"
+
+namespace corca {
+
+// Where a corridor tracker gets the verdict on its claim: the rule applied to the tokens
+// delivered this step for the claim's corridor.
+class ClaimVerdicts {
+ public:
+  virtual ~ClaimVerdicts() = default;
+  virtual Grant evaluate(const CorridorToken& mine, std::int64_t step,
+                         std::int64_t batchLimitSteps) const = 0;
+};
+
+class ClaimDigest {
+ public:
+  ClaimDigest() = default;
+  // The tokens in `seen` that belong to `corridor`.
+  ClaimDigest(std::span<const CorridorToken> seen, int corridor);
+
+  Grant evaluate(const CorridorToken& mine, std::int64_t step, std::int64_t batchLimitSteps) const;
+
+ private:
+  // Senders of some kind of token: enough to tell whether anyone other than a given agent sent one.
+  struct Senders {
+    int count = 0;
+    std::int32_t one = -1;
+    void add(std::int32_t agent);
+    bool anyBut(std::int32_t agent) const { return count > 1 || (count == 1 && one != agent); }
+  };
+  // The earliest token and the earliest one of another agent: the earliest that is not a given
+  // agent's own is one of the two.
+  struct Earliest {
+    std::optional<CorridorToken> first;
+    std::optional<CorridorToken> second;
+    void add(const CorridorToken& t);
+    const CorridorToken* notFrom(std::int32_t agent) const;
+  };
+  struct Direction {
+    Senders holding;   // granted or inside
+    Senders inside;    // entered
+    Earliest claims;   // still claiming
+    Earliest outside;  // claiming or granted, not yet inside
+  };
+  Direction directions_[2];
+};
+
+}  // namespace corca

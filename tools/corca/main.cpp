@@ -14,10 +14,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("corca ") + CORCA_VERSION);
   app.require_subcommand(1);
   std::vector<Command> commands = {
-      addRunCommand(app),   addGenGapCommand(app), addSweepCommand(app),
-      addBenchCommand(app), addRenderCommand(app), addInspectCommand(app),
-      addPlanCommand(app),  addReplayCommand(app), addReportCommand(app),
-      addLaunchCommand(app)};
+      addRunCommand(app),    addGenGapCommand(app),  addSweepCommand(app), addBenchCommand(app),
+      addRenderCommand(app), addInspectCommand(app), addPlanCommand(app),  addReplayCommand(app),
+      addReportCommand(app), addLaunchCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

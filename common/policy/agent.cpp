@@ -5,6 +5,7 @@
 #include "common/planning/line_of_sight.h"
 
 namespace corca {
+
 Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour)
     : id_(id),
       goal_(std::move(goal)),
@@ -92,10 +93,10 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
   if (strongest) {
     // Step aside from the pusher's line at the pusher's speed. Copying its velocity, as the paper
     // does, carries waiting agents ahead of it; at a corridor mouth that walks them into the
-    // barrier and jams the agent that was granted the corridor.
-    // In a one-cell aisle (walls on both sides) back away ahead of the pusher as the paper
-    // does: standing still there blocks the only way through. Only there: beside a single wall,
-    // backing away lets a pusher that goes the same way drive the agent far from its corridor.
+    // barrier and jams the agent that was granted the corridor. The exception is a one-cell
+    // aisle (no room on either side), where standing still blocks the only way through: there
+    // the agent backs away ahead of the pusher. Not beside a single wall: a pusher going the same
+    // way along it would drive the agent far from its corridor.
     const Vec2 along = strongest->preferredVelocity;
     const double speed = along.norm();
     const Vec2 unit = along / speed;

@@ -34,13 +34,12 @@ class WaypointFollower {
 
  private:
   void repair(const StaticWorld& world, const Vec2& position);
+  // Whether the current leg may have lost sight since it was last checked at `checkedAt_`.
+  bool movedOffCheckedLeg(const Vec2& position) const;
 
   std::vector<Vec2> waypoints_;
   std::size_t next_ = 0;
   std::size_t repairs_ = 0;
-  // Whether the current leg may have lost sight since it was last checked at `checkedAt_`.
-  bool movedOffCheckedLeg(const Vec2& position) const;
-
   // Sight is re-checked when the agent changes cell or its waypoint changes, and, once it has
   // stayed in one cell for a while (held up), when it has moved off the checked leg by as much
   // as the clearance that check found (`checkedSlack_`): an agent pushed along a wall inside one

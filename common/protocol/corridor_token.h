@@ -45,9 +45,10 @@ enum class Grant {
   kWaitEntering,  // an earlier same-direction claim has not entered yet
 };
 
-// `seen` are the tokens delivered at `step` for `mine.corridor` (others and stale copies of its own
-// are ignored). Joining a stream is allowed while every opposite claim it would overtake was sent
-// no more than `batchLimitSteps` before `step`.
+// The rule as written, token by token; runs answer claims from ClaimDigest (claim_digest.h), which
+// a property test holds to this. `seen` are the tokens delivered at `step` for `mine.corridor`
+// (others and stale copies of its own are ignored). Joining a stream is allowed while every
+// opposite claim it would overtake was sent no more than `batchLimitSteps` before `step`.
 Grant evaluateClaim(const CorridorToken& mine, const std::vector<CorridorToken>& seen,
                     std::int64_t step, std::int64_t batchLimitSteps);
 

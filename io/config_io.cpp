@@ -40,7 +40,7 @@ proto::Config toProto(const Params& p) {
   c.set_observation_range(p.observationRange);
   c.set_max_neighbours(p.maxNeighbours);
   c.set_time_horizon(p.timeHorizon);
-  c.set_time_horizon_obst(p.timeHorizonObst);
+  c.set_time_horizon_obst(p.wallHorizon());
   c.set_obstacle_range(p.obstacleRange);
   c.set_goal_tolerance(p.goalTolerance);
   c.set_waypoint_tolerance(p.waypointTolerance);

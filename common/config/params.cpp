@@ -34,6 +34,13 @@ std::optional<Algorithm> parseAlgorithm(const std::string& name) {
   return std::nullopt;
 }
 
+double defaultWallHorizon(Algorithm a) {
+  constexpr double kBaselineWallHorizon = 33.0;
+  constexpr double kGuidedWallHorizon = 5.0;
+  return a == Algorithm::kOrca || a == Algorithm::kOrcaMapf ? kBaselineWallHorizon
+                                                            : kGuidedWallHorizon;
+}
+
 std::optional<std::string> checkParams(const Params& p) {
   if (!positiveFinite(p.radius)) return "radius: must be a positive number";
   if (!(std::isfinite(p.safetyMargin) && p.safetyMargin >= 0.0))
@@ -43,7 +50,7 @@ std::optional<std::string> checkParams(const Params& p) {
   if (!positiveFinite(p.observationRange)) return "observation_range: must be a positive number";
   if (p.maxNeighbours < 0) return "max_neighbours: must be zero or positive";
   if (!positiveFinite(p.timeHorizon)) return "time_horizon: must be a positive number";
-  if (!positiveFinite(p.timeHorizonObst)) return "time_horizon_obst: must be a positive number";
+  if (!positiveFinite(p.wallHorizon())) return "time_horizon_obst: must be a positive number";
   if (!positiveFinite(p.obstacleRange)) return "obstacle_range: must be a positive number";
   if (!positiveFinite(p.goalTolerance)) return "goal_tolerance: must be a positive number";
   if (!positiveFinite(p.waypointTolerance)) return "waypoint_tolerance: must be a positive number";

@@ -13,6 +13,14 @@ enum class Algorithm { kOrca, kOrcaMapf, kCorca, kCorcaMapf, kLnsOrca, kCorcaNoD
 const char* algorithmName(Algorithm a);
 std::optional<Algorithm> parseAlgorithm(const std::string& name);
 
+// The agent-obstacle ORCA horizon an algorithm runs with unless told otherwise. ORCA* and
+// ORCA*-MAPF keep the public baseline's 33 s. The guidance-following family (C-ORCA* and its
+// variants, LNS-ORCA* included so the ablation isolates dependencies and drift) uses 5 s: its
+// string-pulled legs graze corners at exactly radius plus margin by construction, and with a
+// 33 s horizon the two corners of a one-cell gap leave an agent that arrives off-centre almost
+// no velocity that enters (docs/benchmarks.md, the wall horizon section).
+double defaultWallHorizon(Algorithm a);
+
 struct Params {
   Algorithm algorithm = Algorithm::kOrca;
 
@@ -26,8 +34,9 @@ struct Params {
   double observationRange = 3.0;  // neighbours farther than this are not seen
   int maxNeighbours = 10;         // nearest first, ties broken by id
   double timeHorizon = 5.4;       // s, agent-agent
-  double timeHorizonObst = 33.0;  // s, agent-obstacle
-  double obstacleRange = 1.0;     // m from the agent's centre; segments farther are ignored
+  // s, agent-obstacle; unset means the algorithm's default, wallHorizon().
+  std::optional<double> timeHorizonObst;
+  double obstacleRange = 1.0;  // m from the agent's centre; segments farther are ignored
 
   // Goals and waypoints.
   double goalTolerance = 0.1;      // an agent within this of its goal is parked there
@@ -56,6 +65,7 @@ struct Params {
   std::uint32_t seed = 1;
 
   double velocityRadius() const { return radius + safetyMargin; }
+  double wallHorizon() const { return timeHorizonObst.value_or(defaultWallHorizon(algorithm)); }
 };
 
 // First violated rule as "field: reason", or nullopt when every value is usable.

@@ -23,11 +23,11 @@ Vec2 computeOrcaVelocity(const MovingDisc& self, const Vec2& preferred,
 
   scratch.lines.clear();
   for (const auto& [d, id] : scratch.segments) {
-    addObstacleLine(self, radius, params.timeHorizonObst, obstacles.segments()[id], scratch.lines);
+    addObstacleLine(self, radius, params.wallHorizon(), obstacles.segments()[id], scratch.lines);
   }
   for (const ObstacleSegment& wall : extraWalls) {
     if (onFreeSide(wall, self.position)) {
-      addObstacleLine(self, radius, params.timeHorizonObst, wall, scratch.lines);
+      addObstacleLine(self, radius, params.wallHorizon(), wall, scratch.lines);
     }
   }
   const std::size_t obstacleLines = scratch.lines.size();

@@ -150,7 +150,7 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
   Params orca = world.params;
   orca.safetyMargin = std::min(orca.safetyMargin, kFallbackSafetyMargin);
   orca.timeHorizon = std::min(orca.timeHorizon, kFallbackTimeHorizon);
-  orca.timeHorizonObst = std::min(orca.timeHorizonObst, kFallbackTimeHorizon);
+  orca.timeHorizonObst = std::min(orca.wallHorizon(), kFallbackTimeHorizon);
   d.velocity =
       computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
                           neighbours_, world.obstacles, world.grid, orca, scratch_, walls_);

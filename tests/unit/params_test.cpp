@@ -22,6 +22,24 @@ TEST(Params, RejectsRadiusThatClosesOneCellPassages) {
   ASSERT_TRUE(checkParams(p).has_value());
 }
 
+TEST(Params, WallHorizonDefaultsByAlgorithmUnlessSet) {
+  Params p;
+  for (Algorithm a : {Algorithm::kOrca, Algorithm::kOrcaMapf}) {
+    p.algorithm = a;
+    EXPECT_EQ(p.wallHorizon(), 33.0) << algorithmName(a);
+  }
+  for (Algorithm a :
+       {Algorithm::kCorca, Algorithm::kCorcaMapf, Algorithm::kLnsOrca, Algorithm::kCorcaNoDrift}) {
+    p.algorithm = a;
+    EXPECT_EQ(p.wallHorizon(), 5.0) << algorithmName(a);
+  }
+  p.timeHorizonObst = 12.0;
+  EXPECT_EQ(p.wallHorizon(), 12.0);
+  p.timeHorizonObst = -1.0;
+  ASSERT_TRUE(checkParams(p).has_value());
+  EXPECT_NE(checkParams(p)->find("time_horizon_obst"), std::string::npos);
+}
+
 TEST(Params, AlgorithmNamesRoundTrip) {
   for (Algorithm a : {Algorithm::kOrca, Algorithm::kOrcaMapf, Algorithm::kCorca,
                       Algorithm::kCorcaMapf, Algorithm::kLnsOrca, Algorithm::kCorcaNoDrift}) {

@@ -21,7 +21,8 @@ void ParamFlags::addTo(CLI::App& app) {
   app.add_option("--observation-range", observationRange_, "Neighbours seen within, m (3)");
   app.add_option("--max-neighbours", maxNeighbours_, "Nearest neighbours considered (10)");
   app.add_option("--time-horizon", timeHorizon_, "Agent-agent ORCA horizon, s (5.4)");
-  app.add_option("--time-horizon-obst", timeHorizonObst_, "Agent-obstacle ORCA horizon, s (33)");
+  app.add_option("--time-horizon-obst", timeHorizonObst_,
+                 "Agent-obstacle ORCA horizon, s (orca, orca-mapf: 33; the others: 5)");
   app.add_option("--obstacle-range", obstacleRange_, "Obstacle segments considered within, m (1)");
   app.add_option("--goal-tolerance", goalTolerance_, "Parked when this close to the goal, m (0.1)");
   app.add_option("--waypoint-tolerance", waypointTolerance_, "Waypoint reached within, m (0.3)");

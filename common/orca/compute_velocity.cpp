@@ -7,7 +7,8 @@ namespace corca {
 Vec2 computeOrcaVelocity(const MovingDisc& self, const Vec2& preferred,
                          const std::vector<MovingDisc>& neighbours, const ObstacleIndex& obstacles,
                          const Grid& grid, const Params& params, OrcaScratch& scratch,
-                         const std::vector<ObstacleSegment>& extraWalls) {
+                         const std::vector<ObstacleSegment>& extraWalls,
+                         std::span<const double> combinedRadii) {
   const double radius = params.velocityRadius();
   const double rangeSq = params.obstacleRange * params.obstacleRange;
 
@@ -25,19 +26,23 @@ Vec2 computeOrcaVelocity(const MovingDisc& self, const Vec2& preferred,
   for (const auto& [d, id] : scratch.segments) {
     addObstacleLine(self, radius, params.wallHorizon(), obstacles.segments()[id], scratch.lines);
   }
+  const std::size_t obstacleLines = scratch.lines.size();
+  // Extra walls (a corridor mouth a waiting agent must not cross) are soft: when the program is
+  // infeasible they give way together with the agent lines. Kept hard, a crowd pressing a waiting
+  // agent against its mouth squeezed it into true contact with a neighbour.
   for (const ObstacleSegment& wall : extraWalls) {
     if (onFreeSide(wall, self.position)) {
       addObstacleLine(self, radius, params.wallHorizon(), wall, scratch.lines);
     }
   }
-  const std::size_t obstacleLines = scratch.lines.size();
 
   // Agents keep radius plus margin apart. Inside each other's margin ORCA's collision case pushes
   // them apart within a step; the margin, not the true radius, absorbs the penetration that the
   // relaxed program allows in dense crowds, so true contacts stay rare.
-  const double combined = 2.0 * radius;
-  for (const MovingDisc& other : neighbours) {
-    scratch.lines.push_back(agentLine(self, other, combined, params.timeHorizon, params.dt));
+  for (std::size_t k = 0; k < neighbours.size(); ++k) {
+    const double combined = k < combinedRadii.size() ? combinedRadii[k] : 2.0 * radius;
+    scratch.lines.push_back(
+        agentLine(self, neighbours[k], combined, params.timeHorizon, params.dt));
   }
   return solveVelocity(scratch.lines, obstacleLines, params.maxSpeed, preferred, scratch.projected);
 }

@@ -2,6 +2,7 @@
 // velocity into a collision-free one given the neighbours seen and the static segments nearby.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "common/config/params.h"
@@ -19,10 +20,13 @@ struct OrcaScratch {
 };
 
 // `neighbours` are the neighbours to avoid, nearest first (already limited to maxNeighbours).
-// `extraWalls` are temporary walls of this agent alone (a corridor mouth it must not enter).
+// `extraWalls` are temporary walls of this agent alone (a corridor mouth it must not enter),
+// relaxed with the agent lines when the program is infeasible. `combinedRadii`, when not empty,
+// gives the distance to keep from each neighbour instead of twice params.velocityRadius().
 Vec2 computeOrcaVelocity(const MovingDisc& self, const Vec2& preferred,
                          const std::vector<MovingDisc>& neighbours, const ObstacleIndex& obstacles,
                          const Grid& grid, const Params& params, OrcaScratch& scratch,
-                         const std::vector<ObstacleSegment>& extraWalls = {});
+                         const std::vector<ObstacleSegment>& extraWalls = {},
+                         std::span<const double> combinedRadii = {});
 
 }  // namespace corca

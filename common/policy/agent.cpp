@@ -103,11 +103,21 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
     Vec2 side(-unit.y(), unit.x());
     if (side.dot(position - strongest->position) < 0.0) side = -side;
     const double body = 2.0 * world.params.velocityRadius();
-    const auto roomTowards = [&](const Vec2& dir) {
-      return lineOfSight(world.grid, position, position + body * dir, world.params.radius);
+    const auto room = [&](const Vec2& from, const Vec2& dir) {
+      return lineOfSight(world.grid, from, from + body * dir, world.params.radius);
     };
-    if (!roomTowards(side) && !roomTowards(-side)) return along;
-    return speed * side;
+    // Room is first judged where the agent stands, then from its cell's centre: an agent pressed
+    // against the wall beside a corridor mouth has no room where it stands, but its cell has; it
+    // steps aside towards that spot instead of backing into the mouth it must not enter.
+    const Vec2 centre = world.grid.centre(world.grid.cellAt(position));
+    if (room(position, side) || room(position, -side)) return speed * side;
+    for (const Vec2& dir : {side, Vec2(-side)}) {
+      if (room(centre, dir)) {
+        const Vec2 to = centre + body * dir - position;
+        return to * (speed / to.norm());
+      }
+    }
+    return along;
   }
   return world.params.driftAlpha * towards(world, position, *driftOrigin_, true);
 }
@@ -151,9 +161,19 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
   orca.safetyMargin = std::min(orca.safetyMargin, kFallbackSafetyMargin);
   orca.timeHorizon = std::min(orca.timeHorizon, kFallbackTimeHorizon);
   orca.timeHorizonObst = std::min(orca.wallHorizon(), kFallbackTimeHorizon);
-  d.velocity =
-      computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
-                          neighbours_, world.obstacles, world.grid, orca, scratch_, walls_);
+  // The thin margin is for fellow members only, who move by the same plan. Others keep the full
+  // distance: a member closing in on a bystander at the thin margin squeezed it into true contact
+  // with the agents behind it.
+  combinedRadii_.clear();
+  const std::int32_t group = fallback_->group();
+  for (const auto& [dist, s] : ranked_) {
+    const bool fellow = group >= 0 && s->fallbackGroup == group;
+    combinedRadii_.push_back(orca.velocityRadius() +
+                             (fellow ? orca : world.params).velocityRadius());
+  }
+  d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
+                                   neighbours_, world.obstacles, world.grid, orca, scratch_, walls_,
+                                   combinedRadii_);
   return true;
 }
 

@@ -107,6 +107,7 @@ class Agent {
   OrcaScratch scratch_;
   std::vector<std::pair<double, const AgentState*>> ranked_;  // selected neighbours, nearest first
   std::vector<MovingDisc> neighbours_;
+  std::vector<double> combinedRadii_;        // per neighbour, while executing a fallback plan
   std::vector<const AgentState*> selected_;  // ranked_ without distances, for the tracker
 };
 

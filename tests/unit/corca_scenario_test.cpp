@@ -1,6 +1,7 @@
 // Whole-run scenarios of the C-ORCA* behaviours on tiny maps.
 #include <gtest/gtest.h>
 
+#include "common/engine/local_bus.h"
 #include "common/engine/simulation.h"
 #include "tests/unit/test_grids.h"
 
@@ -102,6 +103,55 @@ TEST(CorcaScenario, AgentWaitingInAOneCellAisleBacksAwayForTheOneLeaving) {
   const std::vector<AgentTask> tasks = {{grid.centre({1, 3}), grid.centre({7, 1}), 2},
                                         {grid.centre({10, 3}), grid.centre({1, 3}), 3}};
   EXPECT_EQ(runToEnd(grid, Algorithm::kCorca, tasks), StopReason::kSolved);
+}
+
+// An agent waiting at a one-cell opening, pressed against the wall beside it with its disc reaching
+// into the opening, while the agent granted the opening before it pushes from behind: where it
+// stands there is no room to either side, but its cell has room. It must step aside into its cell;
+// backing ahead of the pusher walks it into the mouth it may not cross, and both stay jammed.
+TEST(CorcaScenario, AgentWaitingBesideAMouthStepsAsideForTheOneGrantedBehindIt) {
+  const Grid grid = test::gridFromRows({
+      "@@@@@@@@@",
+      "@...@...@",
+      "@...@...@",
+      "@.......@",
+      "@...@...@",
+      "@...@...@",
+      "@@@@@@@@@",
+  });
+  Params params;
+  params.algorithm = Algorithm::kCorca;
+  auto world = std::make_shared<const StaticWorld>(grid, params);
+  const Vec2 pusherAt(2.95, 3.45);
+  const Vec2 waiterAt(3.95, 3.6);
+  const std::vector<AgentTask> tasks = {{pusherAt, grid.centre({7, 3}), 2},
+                                        {waiterAt, grid.centre({7, 1}), 3}};
+  const FleetPlan plan = preprocess(*world, tasks);
+  ASSERT_EQ(plan.agents[1].traversals.size(), 1u);
+  const Traversal& opening = plan.agents[1].traversals[0];
+  Agent waiter(1, tasks[1].goal, plan.agents[1], behaviourOf(Algorithm::kCorca));
+
+  AgentState pusher;
+  pusher.id = 0;
+  pusher.position = pusherAt;
+  pusher.preferredVelocity = Vec2(1.0, 0.0);
+  pusher.waypoint = grid.centre({7, 3});
+  Inbox inbox;
+  inbox.states = {&pusher};
+  const Decision claim = waiter.decide(*world, 0, SelfState{waiterAt, Vec2::Zero()}, inbox);
+  ASSERT_TRUE(claim.token.has_value());
+
+  // Next step the waiter hears the pusher's grant, from an earlier claim, and its own claim.
+  LocalBus bus(9.0, 7.0, params.observationRange);
+  const auto direction = static_cast<std::int8_t>(opening.direction);
+  bus.publish(CorridorToken{0, opening.corridor, direction, -1, TokenStatus::kGranted});
+  bus.publish(*claim.token);
+  bus.advance();
+  inbox.claims = &bus;
+  const Decision wait = waiter.decide(*world, 1, SelfState{waiterAt, Vec2::Zero()}, inbox);
+  EXPECT_EQ(wait.mode, AgentMode::kDrift);
+  EXPECT_GT(wait.preferredVelocity.norm(), 0.5);
+  EXPECT_LE(wait.preferredVelocity.x(), 0.0) << "walks into the mouth";
 }
 
 }  // namespace

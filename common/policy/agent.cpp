@@ -109,8 +109,8 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
     // Room is first judged where the agent stands, then from its cell's centre: an agent pressed
     // against the wall beside a corridor mouth has no room where it stands, but its cell has; it
     // steps aside towards that spot instead of backing into the mouth it must not enter.
-    const Vec2 centre = world.grid.centre(world.grid.cellAt(position));
     if (room(position, side) || room(position, -side)) return speed * side;
+    const Vec2 centre = world.grid.centre(world.grid.cellAt(position));
     for (const Vec2& dir : {side, Vec2(-side)}) {
       if (room(centre, dir)) {
         const Vec2 to = centre + body * dir - position;

@@ -62,10 +62,15 @@ std::optional<Vec2> Agent::yieldTarget(const StaticWorld& world, const Vec2& pos
   const double sameCellSq = 0.25 * world.grid.cellSize() * world.grid.cellSize();
   const double body = 2.0 * world.params.velocityRadius();
   const double pressedSq = (body + 0.05) * (body + 0.05);
+  // A neighbour held up in front of this agent counts from a little further: ORCA keeps an agent
+  // that heads straight at a parked one creeping towards it, never quite pressed.
+  const double heldUpSq = (body + 0.3) * (body + 0.3);
+  const double heldUpSpeedSq = 0.01 * world.params.maxSpeed * world.params.maxSpeed;
   for (const auto& [d, s] : ranked_) {
     if (s->mode == AgentMode::kParked) continue;
     if (absSq(s->waypoint - goal_) < sameCellSq) return s->position;
-    if (d < pressedSq && s->preferredVelocity.dot(position - s->position) > 0.0 &&
+    const bool close = d < pressedSq || (d < heldUpSq && absSq(s->velocity) < heldUpSpeedSq);
+    if (close && s->preferredVelocity.dot(position - s->position) > 0.0 &&
         distSqPointSegment(s->position, s->waypoint, goal_) < body * body) {
       return s->position;
     }

@@ -28,9 +28,20 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   const double tolSq = world.params.waypointTolerance * world.params.waypointTolerance;
   // With repair on, a waypoint is only passed once the next one is in sight: an agent popping
   // a waypoint off-line at a narrow opening would otherwise lose sight and loop back for ever.
-  while (!onFinalLeg() && absSq(current() - position) < tolSq &&
-         (!repairLineOfSight || lineOfSight(world.grid, position, waypoints_[next_ + 1],
-                                            world.params.velocityRadius()))) {
+  // With repair on, an agent that was pushed past its waypoint (it is within a cell of it, on
+  // the side the next leg leads to) goes on as well: heading back for the exact point can trap
+  // it for good against the corners of the gap it just came through.
+  const double passedSq = world.grid.cellSize() * world.grid.cellSize();
+  while (!onFinalLeg()) {
+    const Vec2& next = waypoints_[next_ + 1];
+    const double distSq = absSq(current() - position);
+    const bool reached = distSq < tolSq;
+    const bool pushedPast = repairLineOfSight && distSq < passedSq &&
+                            (position - current()).dot(next - current()) > 0.0;
+    if (!reached && !pushedPast) break;
+    if (repairLineOfSight &&
+        !lineOfSight(world.grid, position, next, world.params.velocityRadius()))
+      break;
     ++next_;
   }
   if (!repairLineOfSight) return;
@@ -98,15 +109,26 @@ void WaypointFollower::repair(const StaticWorld& world, const Vec2& position) {
   const Cell to = grid.cellAt(current());
   if (grid.blocked(from) || from == to) return;
   const auto path = shortestPath4(grid, from, to);
-  if (!path) return;
-  std::vector<Vec2> pulled = stringPull(grid, *path, world.params.velocityRadius());
-  if (pulled.size() < 2) return;
-  pulled.pop_back();  // that is the current waypoint, already in the list
-  // Start from the current cell's centre unless the next pulled point is directly visible.
-  const std::size_t first =
-      pulled.size() > 1 && lineOfSight(grid, position, pulled[1], world.params.radius) ? 1 : 0;
-  waypoints_.insert(waypoints_.begin() + static_cast<std::ptrdiff_t>(next_),
-                    pulled.begin() + static_cast<std::ptrdiff_t>(first), pulled.end());
+  if (!path || path->size() < 2) return;
+  // The repaired path is pulled from where the agent stands, as the paper says, not from its
+  // cell's centre: an agent pushed aside by a parked one that stands near that centre was sent
+  // straight back behind it, for ever. The leg from the position is kept clear with the margin
+  // where it can be, with the true radius only when the agent is already that close to a wall.
+  const auto lastVisible = [&](double radius) {
+    std::size_t k = 0;
+    while (k + 1 < path->size() && lineOfSight(grid, position, grid.centre((*path)[k + 1]), radius))
+      ++k;
+    return k;
+  };
+  std::size_t first = lastVisible(world.params.velocityRadius());
+  if (first == 0) first = lastVisible(world.params.radius);
+  const std::vector<Cell> rest(path->begin() + static_cast<std::ptrdiff_t>(first), path->end());
+  std::vector<Vec2> pulled = stringPull(grid, rest, world.params.velocityRadius());
+  // The last pulled point is the current waypoint's cell; the waypoint itself is already listed.
+  if (pulled.size() > 1 || absSq(pulled.back() - current()) < 1e-12) pulled.pop_back();
+  if (pulled.empty()) return;
+  waypoints_.insert(waypoints_.begin() + static_cast<std::ptrdiff_t>(next_), pulled.begin(),
+                    pulled.end());
   checkedIndex_ = next_;
   ++repairs_;
 }

@@ -69,6 +69,33 @@ TEST(CorcaScenario, AgentParkedOnANeighboursWaypointYields) {
   EXPECT_LT(stay.preferredVelocity.norm(), 1e-9);
 }
 
+// ORCA keeps an agent heading straight at a parked one creeping towards it, never pressed
+// against it: held up that close, it still makes the parked agent give way.
+TEST(CorcaScenario, AgentParkedInFrontOfAHeldUpNeighbourYields) {
+  const Grid grid = test::gridFromRows(std::vector<std::string>(9, std::string(7, '.')));
+  Params params;
+  params.algorithm = Algorithm::kCorca;
+  const StaticWorld world(grid, params);
+  const Vec2 goal = grid.centre({3, 3});
+  Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
+
+  AgentState other;
+  other.id = 1;
+  other.position = goal - Vec2(0.1, 0.9);
+  other.waypoint = grid.centre({3, 8});
+  other.preferredVelocity = Vec2(0.0, 1.0);
+  other.velocity = Vec2(0.05, 0.0);
+  other.mode = AgentMode::kOrca;
+  Inbox inbox;
+  inbox.states = {&other};
+  const Decision d = parked.decide(world, 0, SelfState{goal, Vec2::Zero()}, inbox);
+  EXPECT_TRUE(d.waypoint.isApprox(other.position));
+
+  other.velocity = Vec2(0.0, 0.5);  // still moving: it may yet get round
+  const Decision stay = parked.decide(world, 1, SelfState{goal, Vec2::Zero()}, inbox);
+  EXPECT_TRUE(stay.waypoint.isApprox(goal));
+}
+
 TEST(CorcaScenario, PlainOrcaDoesNotYield) {
   const Grid grid = test::gridFromRows(std::vector<std::string>(7, std::string(7, '.')));
   Params params;

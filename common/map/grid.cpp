@@ -1,6 +1,5 @@
 #include "common/map/grid.h"
 
-#include <cmath>
 #include <stdexcept>
 
 namespace corca {
@@ -11,11 +10,6 @@ Grid::Grid(int width, int height, std::vector<std::uint8_t> blocked, double cell
       !(cellSize > 0.0)) {
     throw std::invalid_argument("Grid: inconsistent dimensions");
   }
-}
-
-Cell Grid::cellAt(const Vec2& p) const {
-  return Cell{static_cast<int>(std::floor(p.x() / cellSize_)),
-              static_cast<int>(std::floor(p.y() / cellSize_))};
 }
 
 std::string toString(Cell c) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/map/input_error.h"
+#include "common/planning/path_revisits.h"
 #include "common/planning/string_pull.h"
 #include "common/planning/theta_star.h"
 #include "common/policy/behaviour.h"
@@ -54,21 +55,6 @@ std::vector<Vec2> waypointsAlong(const StaticWorld& world, const std::vector<Cel
   return waypoints;
 }
 
-// A visit that enters and leaves through the same end is the discrete planner stepping aside to
-// let someone pass; a continuous agent need not do that, so such visits are not claimed.
-std::vector<Traversal> claimedTraversals(const std::vector<Traversal>& all,
-                                         const std::vector<Cell>& path) {
-  std::vector<Traversal> kept;
-  for (const Traversal& t : all) {
-    const bool steppedAside = t.entersFromOutside && t.leavesToOutside && t.firstPathIndex > 0 &&
-                              static_cast<std::size_t>(t.lastPathIndex + 1) < path.size() &&
-                              path[static_cast<std::size_t>(t.firstPathIndex - 1)] ==
-                                  path[static_cast<std::size_t>(t.lastPathIndex + 1)];
-    if (!steppedAside) kept.push_back(t);
-  }
-  return kept;
-}
-
 }  // namespace
 
 FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tasks,
@@ -92,13 +78,14 @@ FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tas
                        "agent " + std::to_string(i) + ": no path from its start to its goal");
     }
   }
+  // The summary above reports the planner's own paths; agents follow them without loops.
+  for (std::vector<Cell>& path : guidance.paths) path = withoutRevisits(path);
   DependencyGroups groups;
   if (behaviour.dependencies) groups = buildDependencyGroups(world.corridors, guidance.paths);
   plan.agents.reserve(tasks.size());
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     AgentPlan agent;
-    if (behaviour.dependencies)
-      agent.traversals = claimedTraversals(groups.traversalsByAgent[i], guidance.paths[i]);
+    if (behaviour.dependencies) agent.traversals = groups.traversalsByAgent[i];
     agent.waypoints = waypointsAlong(world, guidance.paths[i], tasks[i], agent.traversals);
     agent.guidance = std::move(guidance.paths[i]);
     plan.agents.push_back(std::move(agent));

@@ -11,8 +11,11 @@ namespace {
 // never drop a cell that the exact distance test would reject; it rarely adds a cell.
 constexpr double kRangePad = 1e-9;
 
+// floor(v) for v within int range (the callers clamp to the map), without a libm call: sight
+// tests run on every waypoint check.
 int floorToInt(double v) {
-  return static_cast<int>(std::floor(v));
+  const int truncated = static_cast<int>(v);
+  return v < truncated ? truncated - 1 : truncated;
 }
 
 }  // namespace
@@ -51,17 +54,23 @@ bool lineOfSight(const Grid& grid, const Vec2& from, const Vec2& to, double radi
   const double du = bu - au;
   const double dv = bv - av;
 
-  const int firstStrip = std::max(0, floorToInt((std::min(au, bu) - r) / s - kRangePad));
+  // Multiplying by reciprocals moves the candidate ranges by rounding errors far below
+  // kRangePad, and the exact distance test below decides.
+  const double perCell = 1.0 / s;
+  // A segment this short across strips is bounded by its own minor range (always valid).
+  const bool acrossStrips = std::abs(du) > 1e-12;
+  const double perDu = acrossStrips ? 1.0 / du : 0.0;
+  const int firstStrip = std::max(0, floorToInt((std::min(au, bu) - r) * perCell - kRangePad));
   const int lastStrip =
-      std::min(stripCount - 1, floorToInt((std::max(au, bu) + r) / s + kRangePad));
+      std::min(stripCount - 1, floorToInt((std::max(au, bu) + r) * perCell + kRangePad));
   for (int i = firstStrip; i <= lastStrip; ++i) {
     // A point of strip i within r of the segment is within r of a segment point whose major
     // coordinate lies in the strip widened by r on both sides; bound the minor range from those.
     double vMin = std::min(av, bv);
     double vMax = std::max(av, bv);
-    if (du != 0.0) {
-      double t0 = (i * s - r - au) / du;
-      double t1 = ((i + 1) * s + r - au) / du;
+    if (acrossStrips) {
+      double t0 = (i * s - r - au) * perDu;
+      double t1 = ((i + 1) * s + r - au) * perDu;
       if (t0 > t1) std::swap(t0, t1);
       t0 = std::clamp(t0, 0.0, 1.0);
       t1 = std::clamp(t1, 0.0, 1.0);
@@ -70,8 +79,8 @@ bool lineOfSight(const Grid& grid, const Vec2& from, const Vec2& to, double radi
       vMin = std::min(v0, v1);
       vMax = std::max(v0, v1);
     }
-    const int firstRow = std::max(0, floorToInt((vMin - r) / s - kRangePad));
-    const int lastRow = std::min(rowCount - 1, floorToInt((vMax + r) / s + kRangePad));
+    const int firstRow = std::max(0, floorToInt((vMin - r) * perCell - kRangePad));
+    const int lastRow = std::min(rowCount - 1, floorToInt((vMax + r) * perCell + kRangePad));
     for (int j = firstRow; j <= lastRow; ++j) {
       const Cell c = transposed ? Cell{j, i} : Cell{i, j};
       if (grid.blocked(c) && hits(distSqSegmentBox(from, to, grid.cellMin(c), grid.cellMax(c)))) {

@@ -197,17 +197,16 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
   }
 
   bool wait = false;
-  if (behaviour_.dependencies) {
+  walls_.clear();
+  // With every corridor of its plan behind it, the tracker has nothing left to say.
+  if (behaviour_.dependencies && corridors_.corridorOfInterest() >= 0) {
     selected_.clear();
     for (const auto& [dist, s] : ranked_) selected_.push_back(s);
     const CorridorTracker::Outcome outcome =
         corridors_.update(world, step, self.position, parked, inbox.claims, selected_);
     d.token = outcome.token;
     wait = outcome.wait;
-    if (outcome.mouth)
-      walls_.assign(1, *outcome.mouth);
-    else
-      walls_.clear();
+    if (outcome.mouth) walls_.assign(1, *outcome.mouth);
     if (wait && d.token) {
       d.waitingCorridor = d.token->corridor;
       d.waitingDirection = d.token->direction;

@@ -125,6 +125,15 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
                                                  const ClaimVerdicts* claims,
                                                  const std::vector<const AgentState*>& neighbours) {
   if (next_ >= traversals_.size()) return {};
+  // Parked at its goal, the end of its route, an agent travels through no corridor any more:
+  // one it still had to claim was passed on the way unnoticed (swept through). Holding it, or a
+  // grant for it, would lock others out for good.
+  if (parkedAtGoal) {
+    next_ = traversals_.size();
+    phase_ = Phase::kIdle;
+    granted_ = false;
+    return {};
+  }
   const Cell cell = world.grid.cellAt(position);
   trackProgress(cell);
   // One step may finish a traversal and start claiming the next: loop until settled.
@@ -162,15 +171,7 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
         if (granted_) return {token(TokenStatus::kGranted), false, {}};
         return {token(TokenStatus::kClaim), true, mouth(world.grid)};
       case Phase::kInside:
-        if (inside) {
-          // An agent parked at its goal inside a corridor stops holding it: it no longer
-          // travels, and holding would lock the other side out for good.
-          if (!t.leavesToOutside && parkedAtGoal) {
-            finishTraversal();
-            return {};
-          }
-          return {token(TokenStatus::kEntered), false, {}};
-        }
+        if (inside) return {token(TokenStatus::kEntered), false, {}};
         // Pushed back out through the side it entered from: still waiting to pass.
         if (entrySides_[next_] && cell == *entrySides_[next_] &&
             exitSides_[next_] != entrySides_[next_]) {

@@ -30,14 +30,17 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   // a waypoint off-line at a narrow opening would otherwise lose sight and loop back for ever.
   // With repair on, an agent that was pushed past its waypoint (it is within a cell of it, on
   // the side the next leg leads to) goes on as well: heading back for the exact point can trap
-  // it for good against the corners of the gap it just came through.
+  // it for good against the corners of the gap it just came through. Requiring it to be beyond
+  // the waypoint along the leg it came by too saved sight tests but cost room runs (111 against
+  // 118 of 175 solved at 15-45 agents).
   const double passedSq = world.grid.cellSize() * world.grid.cellSize();
   while (!onFinalLeg()) {
     const Vec2& next = waypoints_[next_ + 1];
-    const double distSq = absSq(current() - position);
+    const Vec2 beyond = position - current();
+    const double distSq = absSq(beyond);
     const bool reached = distSq < tolSq;
-    const bool pushedPast = repairLineOfSight && distSq < passedSq &&
-                            (position - current()).dot(next - current()) > 0.0;
+    const bool pushedPast =
+        repairLineOfSight && distSq < passedSq && beyond.dot(next - current()) > 0.0;
     if (!reached && !pushedPast) break;
     if (repairLineOfSight &&
         !lineOfSight(world.grid, position, next, world.params.velocityRadius()))
@@ -50,6 +53,9 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   if (cell != checkedCell_) {
     checkedCell_ = cell;
     stepsInCell_ = 0;
+    // Still within the clearance of the last test: the leg from here lies inside the capsule
+    // that test found clear, so sight needs no new test (most cell changes of a moving agent).
+    if (next_ == checkedIndex_ && !movedOffCheckedLeg(position)) return;
   } else if (next_ == checkedIndex_ &&
              (++stepsInCell_ < kHeldUpSteps || !movedOffCheckedLeg(position))) {
     return;

@@ -40,9 +40,10 @@ class WaypointFollower {
   std::vector<Vec2> waypoints_;
   std::size_t next_ = 0;
   std::size_t repairs_ = 0;
-  // Sight is re-checked when the agent changes cell or its waypoint changes, and, once it has
-  // stayed in one cell for a while (held up), when it has moved off the checked leg by as much
-  // as the clearance that check found (`checkedSlack_`): an agent pushed along a wall inside one
+  // Sight is re-checked when the waypoint changes; when the agent changes cell, unless it is
+  // still within the clearance the last check found (`checkedSlack_`) of the checked leg, which
+  // keeps the new leg clear; and, once it has stayed in one cell for a while (held up), when it
+  // has moved off the checked leg by that clearance: an agent pushed along a wall inside one
   // cell can lose sight of an opening without changing cell. Agents that keep moving are left
   // to the cell test: re-routing them at every lateral nudge in a crowd does more harm.
   Cell checkedCell_{-1, -1};

@@ -43,6 +43,33 @@ TEST(CorcaScenario, CorridorIsFoundAndBothAgentsTraverseIt) {
   EXPECT_NE(plan.agents[0].traversals[0].direction, plan.agents[1].traversals[0].direction);
 }
 
+// An agent can be swept past a corridor it was claiming without being seen inside it (here it
+// jumps there, beyond the progress look-ahead). Parked at its goal, it must not go on claiming:
+// its claim, once granted, made every later agent of its direction wait for good (Gap, 200
+// agents, instance 8: one agent left, stalled).
+TEST(CorcaScenario, AgentParkedAtItsGoalDropsAClaimItNoLongerNeeds) {
+  const Grid grid = test::gridFromRows({
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@...@......................................@",
+      "@..........................................@",
+      "@...@......................................@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+  });
+  Params params;
+  params.algorithm = Algorithm::kCorca;
+  auto world = std::make_shared<const StaticWorld>(grid, params);
+  const std::vector<AgentTask> tasks = {{grid.centre({3, 2}), grid.centre({41, 2}), 2}};
+  const FleetPlan plan = preprocess(*world, tasks);
+  ASSERT_EQ(plan.agents[0].traversals.size(), 1u);
+  Agent agent(0, tasks[0].goal, plan.agents[0], behaviourOf(Algorithm::kCorca));
+  Inbox inbox;
+  const Decision claim = agent.decide(*world, 0, SelfState{tasks[0].start, Vec2::Zero()}, inbox);
+  ASSERT_TRUE(claim.token.has_value());
+  const Decision parked = agent.decide(*world, 1, SelfState{tasks[0].goal, Vec2::Zero()}, inbox);
+  EXPECT_FALSE(parked.token.has_value());
+  EXPECT_EQ(parked.mode, AgentMode::kParked);
+}
+
 // Algorithm 3, lines 9-11: parked on a neighbour's waypoint, an agent heads for the neighbour.
 TEST(CorcaScenario, AgentParkedOnANeighboursWaypointYields) {
   const Grid grid = test::gridFromRows(std::vector<std::string>(7, std::string(7, '.')));

@@ -41,10 +41,10 @@ class Grid {
   Cell cellOf(int index) const { return Cell{index % width_, index / width_}; }
 
   Vec2 centre(Cell c) const { return Vec2((c.x + 0.5) * cellSize_, (c.y + 0.5) * cellSize_); }
-  // The cell containing point p (may be out of bounds). Inline, with an integer floor: every
-  // agent asks for its cell several times a step.
+  // The cell containing point p (may be out of bounds). Inline: every agent asks for its cell
+  // several times a step.
   Cell cellAt(const Vec2& p) const {
-    return Cell{floorToIndex(p.x() / cellSize_), floorToIndex(p.y() / cellSize_)};
+    return Cell{floorToInt(p.x() / cellSize_), floorToInt(p.y() / cellSize_)};
   }
   // Lower and upper corner of a cell's square in metres.
   Vec2 cellMin(Cell c) const { return Vec2(c.x * cellSize_, c.y * cellSize_); }
@@ -54,11 +54,6 @@ class Grid {
   int degree(Cell c) const;
 
  private:
-  // floor(v) for v within int range, without a libm call.
-  static int floorToIndex(double v) {
-    const int truncated = static_cast<int>(v);
-    return v < truncated ? truncated - 1 : truncated;
-  }
   int width_ = 0;
   int height_ = 0;
   double cellSize_ = 1.0;

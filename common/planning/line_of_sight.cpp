@@ -11,13 +11,6 @@ namespace {
 // never drop a cell that the exact distance test would reject; it rarely adds a cell.
 constexpr double kRangePad = 1e-9;
 
-// floor(v) for v within int range (the callers clamp to the map), without a libm call: sight
-// tests run on every waypoint check.
-int floorToInt(double v) {
-  const int truncated = static_cast<int>(v);
-  return v < truncated ? truncated - 1 : truncated;
-}
-
 }  // namespace
 
 bool lineOfSight(const Grid& grid, const Vec2& from, const Vec2& to, double radius) {

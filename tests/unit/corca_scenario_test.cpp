@@ -20,6 +20,28 @@ StopReason runToEnd(const Grid& grid, Algorithm algo, const std::vector<AgentTas
   return sim.monitor().stopReason();
 }
 
+// A C-ORCA* agent parked at its goal, cell (3, 3) of an open grid, for the yield tests.
+struct ParkedInTheOpen {
+  explicit ParkedInTheOpen(int rows)
+      : world(test::gridFromRows(std::vector<std::string>(rows, std::string(7, '.'))), params()),
+        goal(world.grid.centre({3, 3})),
+        agent(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca)) {}
+  static Params params() {
+    Params p;
+    p.algorithm = Algorithm::kCorca;
+    return p;
+  }
+  Decision decide(std::int64_t step, const AgentState& other) {
+    Inbox inbox;
+    inbox.states = {&other};
+    return agent.decide(world, step, SelfState{goal, Vec2::Zero()}, inbox);
+  }
+
+  StaticWorld world;
+  Vec2 goal;
+  Agent agent;
+};
+
 TEST(CorcaScenario, OppositeAgentsInALongCorridorBothArriveUnderCorcaButDeadlockUnderOrca) {
   const Grid grid = test::twoRooms();
   // Each starts at its corridor mouth with its goal in the far room.
@@ -72,55 +94,39 @@ TEST(CorcaScenario, AgentParkedAtItsGoalDropsAClaimItNoLongerNeeds) {
 
 // Algorithm 3, lines 9-11: parked on a neighbour's waypoint, an agent heads for the neighbour.
 TEST(CorcaScenario, AgentParkedOnANeighboursWaypointYields) {
-  const Grid grid = test::gridFromRows(std::vector<std::string>(7, std::string(7, '.')));
-  Params params;
-  params.algorithm = Algorithm::kCorca;
-  const StaticWorld world(grid, params);
-  const Vec2 goal = grid.centre({3, 3});
-  Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
-
+  ParkedInTheOpen parked(7);
   AgentState other;
   other.id = 1;
-  other.position = grid.centre({5, 3});
-  other.waypoint = goal;
+  other.position = parked.world.grid.centre({5, 3});
+  other.waypoint = parked.goal;
   other.mode = AgentMode::kOrca;
-  Inbox inbox;
-  inbox.states = {&other};
-  const Decision d = parked.decide(world, 0, SelfState{goal, Vec2::Zero()}, inbox);
+  const Decision d = parked.decide(0, other);
   EXPECT_TRUE(d.waypoint.isApprox(other.position));
   EXPECT_GT(d.preferredVelocity.norm(), 0.5);
 
-  other.waypoint = grid.centre({5, 5});  // no longer needs this goal: stay
-  const Decision stay = parked.decide(world, 1, SelfState{goal, Vec2::Zero()}, inbox);
-  EXPECT_TRUE(stay.waypoint.isApprox(goal));
+  other.waypoint = parked.world.grid.centre({5, 5});  // no longer needs this goal: stay
+  const Decision stay = parked.decide(1, other);
+  EXPECT_TRUE(stay.waypoint.isApprox(parked.goal));
   EXPECT_LT(stay.preferredVelocity.norm(), 1e-9);
 }
 
 // ORCA keeps an agent heading straight at a parked one creeping towards it, never pressed
 // against it: held up that close, it still makes the parked agent give way.
 TEST(CorcaScenario, AgentParkedInFrontOfAHeldUpNeighbourYields) {
-  const Grid grid = test::gridFromRows(std::vector<std::string>(9, std::string(7, '.')));
-  Params params;
-  params.algorithm = Algorithm::kCorca;
-  const StaticWorld world(grid, params);
-  const Vec2 goal = grid.centre({3, 3});
-  Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
-
+  ParkedInTheOpen parked(9);
   AgentState other;
   other.id = 1;
-  other.position = goal - Vec2(0.1, 0.9);
-  other.waypoint = grid.centre({3, 8});
+  other.position = parked.goal - Vec2(0.1, 0.9);
+  other.waypoint = parked.world.grid.centre({3, 8});
   other.preferredVelocity = Vec2(0.0, 1.0);
   other.velocity = Vec2(0.05, 0.0);
   other.mode = AgentMode::kOrca;
-  Inbox inbox;
-  inbox.states = {&other};
-  const Decision d = parked.decide(world, 0, SelfState{goal, Vec2::Zero()}, inbox);
+  const Decision d = parked.decide(0, other);
   EXPECT_TRUE(d.waypoint.isApprox(other.position));
 
   other.velocity = Vec2(0.0, 0.5);  // still moving: it may yet get round
-  const Decision stay = parked.decide(world, 1, SelfState{goal, Vec2::Zero()}, inbox);
-  EXPECT_TRUE(stay.waypoint.isApprox(goal));
+  const Decision stay = parked.decide(1, other);
+  EXPECT_TRUE(stay.waypoint.isApprox(parked.goal));
 }
 
 TEST(CorcaScenario, PlainOrcaDoesNotYield) {

@@ -134,8 +134,9 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
 bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const SelfState& self,
                            const Inbox& inbox, bool parked, Decision& d) {
   waypoints_.remaining(route_);
-  const FallbackSituation situation{id_,    step,    self.position, self.velocity.norm(), goal_,
-                                    parked, &route_, &inbox.states, waitedLastStep_};
+  const FallbackSituation situation{
+      id_,    step,    self.position, self.velocity.norm(), goal_,
+      parked, &route_, &inbox.states, waitedLastStep_,      corridors_.awaitingEntry()};
   const FallbackCommand cmd = fallback_->update(world, situation, inbox.fallback, d.fallback);
   d.stalled = fallback_->stalled();
   d.queueing = fallback_->queueing();

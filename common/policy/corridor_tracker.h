@@ -43,6 +43,8 @@ class CorridorTracker {
   // The corridor whose tokens to deliver next step (-1: none). An agent that has not started
   // claiming never reads tokens, and most agents most of the time are in that phase.
   int corridorToHear() const { return phase_ == Phase::kIdle ? -1 : corridorOfInterest(); }
+  // Granted a corridor it has not entered yet: the agent every waiting one holds back for.
+  bool awaitingEntry() const { return phase_ == Phase::kClaiming && granted_; }
   // Every corridor this agent may ever claim, for subscriptions.
   std::vector<int> corridorsUsed() const;
   const Traversal* current() const {

@@ -76,6 +76,23 @@ TEST(StallMeter, StalledOnlyOnceAFullWindowIsSlowAndAgainAfterReset) {
   EXPECT_FALSE(m.stalled(0.1));
 }
 
+// Two agents face to face in a one-cell aisle push each other back and forth as a pair, fast
+// enough to pass the speed test for ever; no progress towards the goal counts too.
+TEST(StallMeter, MovingWithoutGettingNearerTheGoalCountsAsStalled) {
+  StallMeter pushedAbout(3, 5);
+  StallMeter onItsWay(3, 5);
+  for (int k = 0; k < 6; ++k) {
+    pushedAbout.add(0.8);
+    pushedAbout.addDistance(k % 2 == 0 ? 10.0 : 12.0);
+    onItsWay.add(0.8);
+    onItsWay.addDistance(10.0 - 0.6 * k);
+  }
+  EXPECT_TRUE(pushedAbout.stalled(0.1));
+  EXPECT_FALSE(onItsWay.stalled(0.1));
+  pushedAbout.restartProgress();  // waiting for a corridor: the count starts afresh
+  EXPECT_FALSE(pushedAbout.stalled(0.1));
+}
+
 TEST(FallbackTrigger, StalledAgentNextToAStalledNeighbourSendsARequest) {
   Driver d;
   d.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
@@ -84,6 +101,21 @@ TEST(FallbackTrigger, StalledAgentNextToAStalledNeighbourSendsARequest) {
   EXPECT_EQ(out.requests[0].group, (FallbackGroupKey{5, 4}));
   EXPECT_EQ(out.requests[0].hop, 0);
   EXPECT_EQ(d.controller.phase(), FallbackPhase::kCollecting);
+}
+
+// Next to an agent waiting for a corridor the crowd is queueing and starts no group, unless the
+// stalled agent is the one granted the corridor, whom the queue waits for: then it is deadlocked.
+TEST(FallbackTrigger, NextToAQueueOnlyTheGrantedAgentStartsOne) {
+  AgentState waiter = stalledNeighbour(7, Vec2(6.5, 5.5));
+  waiter.mode = AgentMode::kDrift;
+  Driver queued;
+  queued.neighbours = {waiter};
+  EXPECT_TRUE(queued.stallFor(5).requests.empty());
+
+  Driver granted;
+  granted.neighbours = {waiter};
+  granted.self.granted = true;
+  EXPECT_EQ(granted.stallFor(5).requests.size(), 1u);
 }
 
 TEST(FallbackTrigger, ParkedAgentsNeverStartOne) {

@@ -107,6 +107,10 @@ FallbackCommand FallbackController::update(const StaticWorld& world, const Fallb
   switch (phase_) {
     case FallbackPhase::kNone: {
       meter_.add(self.speed);
+      if (self.waiting)
+        meter_.restartProgress();
+      else
+        meter_.addDistance((self.goal - self.position).norm());
       // Waiting for a corridor is C-ORCA*'s own remedy, not a deadlock: such an agent is not
       // stalled, and a crowd next to one is queueing behind it (queueingNeighbour).
       stalled_ = !self.waiting && meter_.stalled(params.mapfStallSpeed);
@@ -115,8 +119,10 @@ FallbackCommand FallbackController::update(const StaticWorld& world, const Fallb
         join(world.grid, self, *r, out);
         return hold;
       }
-      // Parked agents never start a group: only agents still on their way are deadlocked.
-      if (self.parked || !stalled_ || !stalledNeighbour(self) || queueingNeighbour(self))
+      // Parked agents never start a group: only agents still on their way are deadlocked. Next to
+      // a queue an agent starts none either, unless it is the granted one the queue waits for.
+      if (self.parked || !stalled_ || !stalledNeighbour(self) ||
+          (queueingNeighbour(self) && !self.granted))
         return FallbackCommand{};
       stalled_ = false;
       phase_ = FallbackPhase::kCollecting;

@@ -55,6 +55,9 @@ struct FallbackSituation {
   // Waited for a corridor last step (C-ORCA*'s dependencies): holding back by the token protocol
   // is the proactive waiting C-ORCA* is made of, not a deadlock.
   bool waiting = false;
+  // Granted a corridor, not yet in it: the queue around holds back for this agent, so when it
+  // stalls the queue is deadlocked, not ordered.
+  bool granted = false;
 };
 
 struct FallbackCommand {
@@ -71,7 +74,10 @@ struct FallbackCommand {
 
 class FallbackController {
  public:
-  explicit FallbackController(int stallWindow) : meter_(stallWindow) {}
+  // No progress towards the goal for kNoProgressWindows stall windows also counts as stalled.
+  static constexpr int kNoProgressWindows = 4;
+  explicit FallbackController(int stallWindow)
+      : meter_(stallWindow, kNoProgressWindows * stallWindow) {}
 
   FallbackCommand update(const StaticWorld& world, const FallbackSituation& self,
                          const FallbackInbox& inbox, FallbackOutbox& out);

@@ -12,9 +12,11 @@
 
 namespace corca {
 
-// Cells of margin around the group's bounding box: the observation range, as in the public
-// ORCA*-MAPF, so a member's way out of the jam is inside the instance.
-inline constexpr int kFallbackWindowMargin = 3;
+// Cells of margin around the group's bounding box, so a member's way out of the jam is inside the
+// instance. The public ORCA*-MAPF uses the observation range, 3; with 3, two agents face to face
+// in a one-cell warehouse aisle found no plan when the crossing that lets one step aside was
+// further away (corca-mapf, warehouse, 200 agents: 18 of 25 solved with 3, 21 with 5).
+inline constexpr int kFallbackWindowMargin = 5;
 // Steps every member gets to reach its start cell, and per plan step after that, before the
 // group dissolves. An agent at 1 m/s crosses a cell in 10 steps; the slack covers waiting.
 inline constexpr std::int64_t kFallbackStartSteps = 150;

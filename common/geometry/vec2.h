@@ -9,7 +9,6 @@ namespace corca {
 
 using Vec2 = Eigen::Vector2d;
 
-// Cross product z-component; positive when b lies counter-clockwise of a.
 // floor(v) as an int, for v within int range, without a call into libm: grid cells are looked up
 // several times per agent and step.
 inline int floorToInt(double v) {
@@ -17,6 +16,7 @@ inline int floorToInt(double v) {
   return v < truncated ? truncated - 1 : truncated;
 }
 
+// Cross product z-component; positive when b lies counter-clockwise of a.
 inline double det(const Vec2& a, const Vec2& b) {
   return a.x() * b.y() - a.y() * b.x();
 }

@@ -20,17 +20,23 @@ StopReason runToEnd(const Grid& grid, Algorithm algo, const std::vector<AgentTas
   return sim.monitor().stopReason();
 }
 
+Params corcaParams() {
+  Params p;
+  p.algorithm = Algorithm::kCorca;
+  return p;
+}
+
+std::shared_ptr<const StaticWorld> corcaWorld(const Grid& grid) {
+  return std::make_shared<const StaticWorld>(grid, corcaParams());
+}
+
 // A C-ORCA* agent parked at its goal, cell (3, 3) of an open grid, for the yield tests.
 struct ParkedInTheOpen {
   explicit ParkedInTheOpen(int rows)
-      : world(test::gridFromRows(std::vector<std::string>(rows, std::string(7, '.'))), params()),
+      : world(test::gridFromRows(std::vector<std::string>(rows, std::string(7, '.'))),
+              corcaParams()),
         goal(world.grid.centre({3, 3})),
         agent(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca)) {}
-  static Params params() {
-    Params p;
-    p.algorithm = Algorithm::kCorca;
-    return p;
-  }
   Decision decide(std::int64_t step, const AgentState& other) {
     Inbox inbox;
     inbox.states = {&other};
@@ -53,9 +59,7 @@ TEST(CorcaScenario, OppositeAgentsInALongCorridorBothArriveUnderCorcaButDeadlock
 
 TEST(CorcaScenario, CorridorIsFoundAndBothAgentsTraverseIt) {
   const Grid grid = test::twoRooms();
-  Params params;
-  params.algorithm = Algorithm::kCorca;
-  auto world = std::make_shared<const StaticWorld>(grid, params);
+  auto world = corcaWorld(grid);
   ASSERT_EQ(world->corridors.corridors().size(), 1u);
   const std::vector<AgentTask> tasks = {{grid.centre({5, 3}), grid.centre({15, 3}), 2},
                                         {grid.centre({13, 3}), grid.centre({3, 3}), 3}};
@@ -77,9 +81,7 @@ TEST(CorcaScenario, AgentParkedAtItsGoalDropsAClaimItNoLongerNeeds) {
       "@...@......................................@",
       "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
   });
-  Params params;
-  params.algorithm = Algorithm::kCorca;
-  auto world = std::make_shared<const StaticWorld>(grid, params);
+  auto world = corcaWorld(grid);
   const std::vector<AgentTask> tasks = {{grid.centre({3, 2}), grid.centre({41, 2}), 2}};
   const FleetPlan plan = preprocess(*world, tasks);
   ASSERT_EQ(plan.agents[0].traversals.size(), 1u);
@@ -179,9 +181,7 @@ TEST(CorcaScenario, AgentWaitingBesideAMouthStepsAsideForTheOneGrantedBehindIt) 
       "@...@...@",
       "@@@@@@@@@",
   });
-  Params params;
-  params.algorithm = Algorithm::kCorca;
-  auto world = std::make_shared<const StaticWorld>(grid, params);
+  auto world = corcaWorld(grid);
   const Vec2 pusherAt(2.95, 3.45);
   const Vec2 waiterAt(3.95, 3.6);
   const std::vector<AgentTask> tasks = {{pusherAt, grid.centre({7, 3}), 2},
@@ -202,7 +202,7 @@ TEST(CorcaScenario, AgentWaitingBesideAMouthStepsAsideForTheOneGrantedBehindIt) 
   ASSERT_TRUE(claim.token.has_value());
 
   // Next step the waiter hears the pusher's grant, from an earlier claim, and its own claim.
-  LocalBus bus(9.0, 7.0, params.observationRange);
+  LocalBus bus(9.0, 7.0, world->params.observationRange);
   const auto direction = static_cast<std::int8_t>(opening.direction);
   bus.publish(CorridorToken{0, opening.corridor, direction, -1, TokenStatus::kGranted});
   bus.publish(*claim.token);

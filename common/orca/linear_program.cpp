@@ -107,8 +107,13 @@ Vec2 solveVelocity(const std::vector<HalfPlane>& lines, std::size_t obstacleLine
                    const Vec2& preferred, std::vector<HalfPlane>& scratch) {
   Vec2 result = Vec2::Zero();
   const std::size_t failed = linearProgram2(lines, maxSpeed, preferred, false, result);
-  if (failed < lines.size())
-    linearProgram3(lines, obstacleLines, failed, maxSpeed, result, scratch);
+  if (failed >= lines.size()) return result;
+  // Walls alone can leave nothing: squeezed into a corner at its margin, an agent gets leg lines
+  // of several segments through the origin, whose intersection rounding makes empty. Kept hard,
+  // they would fail every projected program and leave the preferred velocity, ignoring every
+  // neighbour (a true contact in a dense room). Then no line is hard, and the least violation wins.
+  const std::size_t hardLines = failed < obstacleLines ? 0 : obstacleLines;
+  linearProgram3(lines, hardLines, failed, maxSpeed, result, scratch);
   return result;
 }
 

@@ -1,7 +1,7 @@
 // The incremental 2-D linear program of ORCA (van den Berg et al. 2011, "Reciprocal n-body
 // collision avoidance"): the velocity closest to the preferred one inside every half-plane and the
 // max-speed disc, with a fallback that minimises the largest penetration of the agent half-planes
-// when they leave nothing (obstacle half-planes stay hard).
+// when they leave nothing (obstacle half-planes stay hard while they leave anything).
 #pragma once
 
 #include <cstddef>
@@ -19,7 +19,8 @@ struct HalfPlane {
 };
 
 // Solves the program over `lines` within a disc of radius `maxSpeed`. The first `obstacleLines`
-// entries are hard; the rest may be relaxed together when infeasible. `scratch` is reused storage.
+// entries are hard; the rest may be relaxed together when infeasible. Should the hard lines
+// contradict each other, all are relaxed together. `scratch` is reused storage.
 Vec2 solveVelocity(const std::vector<HalfPlane>& lines, std::size_t obstacleLines, double maxSpeed,
                    const Vec2& preferred, std::vector<HalfPlane>& scratch);
 

@@ -167,15 +167,11 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
   orca.safetyMargin = std::min(orca.safetyMargin, kFallbackSafetyMargin);
   orca.timeHorizon = std::min(orca.timeHorizon, kFallbackTimeHorizon);
   orca.timeHorizonObst = std::min(orca.wallHorizon(), kFallbackTimeHorizon);
-  // The thin margin is for fellow members only, who move by the same plan. Others keep the full
-  // distance: a member closing in on a bystander at the thin margin squeezed it into true contact
-  // with the agents behind it.
   combinedRadii_.clear();
   const std::int32_t group = fallback_->group();
   for (const auto& [dist, s] : ranked_) {
     const bool fellow = group >= 0 && s->fallbackGroup == group;
-    combinedRadii_.push_back(orca.velocityRadius() +
-                             (fellow ? orca : world.params).velocityRadius());
+    combinedRadii_.push_back(memberCombinedRadius(fellow, world.params));
   }
   d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
                                    neighbours_, world.obstacles, world.grid, orca, scratch_, walls_,

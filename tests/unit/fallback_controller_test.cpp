@@ -324,5 +324,14 @@ TEST(FallbackTimeout, AStuckPlanDissolvesAndTheAgentCanTriggerAgain) {
   EXPECT_EQ(out.requests.size(), 1u);
 }
 
+TEST(FallbackExecution, MembersKeepTheDistanceBystandersKeepFromThem) {
+  Params p;
+  // What a bystander keeps from a member, as from anyone: both full margins.
+  const double bystanders = 2.0 * p.velocityRadius();
+  EXPECT_DOUBLE_EQ(memberCombinedRadius(false, p), bystanders);
+  EXPECT_DOUBLE_EQ(memberCombinedRadius(true, p), 2.0 * (p.radius + kFallbackSafetyMargin));
+  EXPECT_LT(memberCombinedRadius(true, p), bystanders);
+}
+
 }  // namespace
 }  // namespace corca

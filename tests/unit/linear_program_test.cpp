@@ -87,6 +87,21 @@ TEST(LinearProgram, InfeasibleAgentLinesAreRelaxedButObstacleLinesHold) {
   EXPECT_LE(v.norm(), 1.0 + 1e-9);
 }
 
+TEST(LinearProgram, ContradictoryObstacleLinesAreRelaxedInsteadOfIgnored) {
+  // Obstacle lines v.y >= 0.01 and v.y <= -0.01 leave nothing; an agent line asks v.x <= 0.
+  // Returning the preferred velocity (1, 0) would break the agent line by a whole metre per second.
+  const std::vector<HalfPlane> lines = {
+      HalfPlane{Vec2(0, 0.01), Vec2(1, 0)},
+      HalfPlane{Vec2(0, -0.01), Vec2(-1, 0)},
+      HalfPlane{Vec2(0, 0), Vec2(0, 1)},
+  };
+  std::vector<HalfPlane> scratch;
+  const Vec2 v = solveVelocity(lines, 2, 1.0, Vec2(1, 0), scratch);
+  EXPECT_LE(v.x(), 0.01 + 1e-9);
+  EXPECT_NEAR(v.y(), 0.0, 0.01 + 1e-9);
+  EXPECT_LE(v.norm(), 1.0 + 1e-9);
+}
+
 TEST(LinearProgram, UnconstrainedReturnsPreferredClippedToMaxSpeed) {
   std::vector<HalfPlane> scratch;
   EXPECT_TRUE(solveVelocity({}, 0, 1.0, Vec2(0.3, 0.4), scratch).isApprox(Vec2(0.3, 0.4)));

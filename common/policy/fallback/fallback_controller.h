@@ -4,6 +4,7 @@
 // to it; everything it tells them goes out in its outbox (docs/fallback-protocol.md).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -39,6 +40,17 @@ inline constexpr std::int64_t kFallbackIdleSteps = 100;
 // (distance - radius) / 33 m/s, and a cell centre next to a wall takes minutes to reach.
 inline constexpr double kFallbackSafetyMargin = 0.05;
 inline constexpr double kFallbackTimeHorizon = 1.0;
+// The distance between centres a member keeps from a neighbour, as a combined ORCA radius. The
+// thin margin is for fellow members only, who move by the same plan. Towards anyone else it is
+// the full distance that neighbour keeps from the member too: with less, the member pressed on
+// while the bystander, already inside its own margin, took half of the push and was squeezed into
+// true contact with the agents behind it.
+inline double memberCombinedRadius(bool fellow, const Params& world) {
+  const double margin =
+      fellow ? std::min(world.safetyMargin, kFallbackSafetyMargin) : world.safetyMargin;
+  return 2.0 * (world.radius + margin);
+}
+
 // A plan cell counts as reached within this distance of its centre, in cells.
 inline constexpr double kFallbackReach = 0.2;
 

@@ -127,6 +127,18 @@ TEST(FallbackTrigger, ParkedAgentsNeverStartOne) {
   EXPECT_EQ(d.controller.phase(), FallbackPhase::kNone);
 }
 
+// A passing neighbour nudges a parked agent just off its goal: it had been waiting there, not
+// stuck, and needs a whole slow window off its goal before it may start a group.
+TEST(FallbackTrigger, NudgedOffItsGoalAParkedAgentStartsAFreshWindow) {
+  Driver d;
+  d.self.parked = true;
+  d.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  EXPECT_TRUE(d.stallFor(20).requests.empty());
+  d.self.parked = false;
+  EXPECT_TRUE(d.stallFor(4, 20).requests.empty());
+  EXPECT_EQ(d.stallFor(1, 24).requests.size(), 1u);
+}
+
 TEST(FallbackTrigger, NoStalledNeighbourOrAMovingAgentStartsNothing) {
   Driver alone;
   alone.neighbours = {AgentState{}};  // seen, not stalled

@@ -106,6 +106,12 @@ FallbackCommand FallbackController::update(const StaticWorld& world, const Fallb
   const FallbackCommand hold{FallbackCommand::Kind::kHold, self.position};
   switch (phase_) {
     case FallbackPhase::kNone: {
+      // A parked agent is not moving and counts as stalled for its neighbours. Nudged off its goal
+      // by a passing neighbour, it is not stalled itself: it had been waiting at its goal, not
+      // stuck on its way. Without a fresh window it started a group the step it left the goal
+      // tolerance (most of the calls on Gap at 200 agents).
+      if (parkedLastStep_ && !self.parked) meter_.reset();
+      parkedLastStep_ = self.parked;
       meter_.add(self.speed);
       if (self.waiting)
         meter_.restartProgress();

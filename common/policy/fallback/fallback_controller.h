@@ -124,6 +124,7 @@ class FallbackController {
 
   StallMeter meter_;
   bool stalled_ = false;
+  bool parkedLastStep_ = false;
   bool queueing_ = false;
   FallbackPhase phase_ = FallbackPhase::kNone;
   FallbackGroupKey group_;

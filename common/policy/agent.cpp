@@ -5,6 +5,12 @@
 #include "common/planning/line_of_sight.h"
 
 namespace corca {
+namespace {
+
+// How far beyond a pusher's reach an agent on the move keeps a drifting one from drifting back, m.
+constexpr double kDriftHoldMargin = 0.5;
+
+}  // namespace
 
 Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour)
     : id_(id),
@@ -89,9 +95,13 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
   // Only agents close by and heading into this one push it; being carried off by passers-by
   // would take a waiting agent far from the corridor it waits for.
   const double pushReach = 2.0 * world.params.velocityRadius() + world.params.expansionReach;
+  const double holdReach = pushReach + kDriftHoldMargin;
+  bool activeNearby = false;
   for (const auto& [d, s] : ranked_) {
-    if (s->mode == AgentMode::kDrift || d > pushReach * pushReach) continue;
+    if (s->mode == AgentMode::kDrift || d > holdReach * holdReach) continue;
+    activeNearby = true;
     if (s->preferredVelocity.dot(position - s->position) <= 0.0) continue;
+    if (d > pushReach * pushReach) continue;
     if (!strongest || absSq(s->preferredVelocity) > absSq(strongest->preferredVelocity))
       strongest = s;
   }
@@ -124,6 +134,10 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
     }
     return along;
   }
+  // Back to the drift origin only with nobody on the move nearby (the paper: with no neighbour).
+  // Drifting back, claimants waiting at a warehouse crossing crept up on the granted agent, whose
+  // ORCA then froze it short of the crossing's centre, for good.
+  if (activeNearby) return Vec2::Zero();
   return world.params.driftAlpha * towards(world, position, *driftOrigin_, true);
 }
 

@@ -214,5 +214,65 @@ TEST(CorcaScenario, AgentWaitingBesideAMouthStepsAsideForTheOneGrantedBehindIt) 
   EXPECT_LE(wait.preferredVelocity.x(), 0.0) << "walks into the mouth";
 }
 
+// A waiting agent pushed off the spot where it began to wait drifts back to it only with nobody on
+// the move nearby. Drifting back, claimants at a warehouse crossing crept up on the agent granted
+// the aisle, whose ORCA then held it short of the crossing's centre for good.
+TEST(CorcaScenario, WaitingAgentDriftsBackOnlyWithNobodyOnTheMoveNearby) {
+  const Grid grid = test::gridFromRows({
+      "@@@@@@@@@",
+      "@...@...@",
+      "@...@...@",
+      "@.......@",
+      "@...@...@",
+      "@...@...@",
+      "@@@@@@@@@",
+  });
+  auto world = corcaWorld(grid);
+  const Vec2 origin(3.45, 3.5);
+  const std::vector<AgentTask> tasks = {{Vec2(1.5, 3.5), grid.centre({1, 1}), 2},
+                                        {origin, grid.centre({7, 3}), 3}};
+  const FleetPlan plan = preprocess(*world, tasks);
+  ASSERT_EQ(plan.agents[1].traversals.size(), 1u);
+  const Traversal& opening = plan.agents[1].traversals[0];
+  const auto direction = static_cast<std::int8_t>(opening.direction);
+
+  const auto driftAfterPush = [&](const std::vector<const AgentState*>& seen) {
+    Agent waiter(1, tasks[1].goal, plan.agents[1], behaviourOf(Algorithm::kCorca));
+    Inbox inbox;
+    inbox.states = seen;
+    const Decision claim = waiter.decide(*world, 0, SelfState{origin, Vec2::Zero()}, inbox);
+    EXPECT_TRUE(claim.token.has_value());
+    // An agent of the other side holds the opening: the waiter waits, here first.
+    LocalBus bus(9.0, 7.0, world->params.observationRange);
+    bus.publish(CorridorToken{7, opening.corridor, static_cast<std::int8_t>(1 - direction), -1,
+                              TokenStatus::kEntered});
+    bus.publish(*claim.token);
+    bus.advance();
+    inbox.claims = &bus;
+    EXPECT_EQ(waiter.decide(*world, 1, SelfState{origin, Vec2::Zero()}, inbox).mode,
+              AgentMode::kDrift);
+    bus.publish(CorridorToken{7, opening.corridor, static_cast<std::int8_t>(1 - direction), -1,
+                              TokenStatus::kEntered});
+    bus.publish(*claim.token);
+    bus.advance();
+    const Vec2 pushedTo = origin - Vec2(0.6, 0.0);
+    return waiter.decide(*world, 2, SelfState{pushedTo, Vec2::Zero()}, inbox);
+  };
+
+  const Decision alone = driftAfterPush({});
+  EXPECT_EQ(alone.mode, AgentMode::kDrift);
+  EXPECT_GT(alone.preferredVelocity.x(), 0.0) << "drifts back to where it began to wait";
+
+  // Another agent on its way, leaving: it pushes nobody, but is close enough to be crept up on.
+  AgentState leaving;
+  leaving.id = 0;
+  leaving.position = Vec2(1.5, 3.5);
+  leaving.preferredVelocity = Vec2(0.0, -1.0);
+  leaving.waypoint = grid.centre({1, 1});
+  const Decision beside = driftAfterPush({&leaving});
+  EXPECT_EQ(beside.mode, AgentMode::kDrift);
+  EXPECT_EQ(beside.preferredVelocity, Vec2::Zero());
+}
+
 }  // namespace
 }  // namespace corca

@@ -141,6 +141,14 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
   return world.params.driftAlpha * towards(world, position, *driftOrigin_, true);
 }
 
+CorridorTracker::Outcome Agent::trackCorridors(const StaticWorld& world, std::int64_t step,
+                                               const SelfState& self, const Inbox& inbox,
+                                               bool parked) {
+  selected_.clear();
+  for (const auto& [dist, s] : ranked_) selected_.push_back(s);
+  return corridors_.update(world, step, self.position, parked, inbox.claims, selected_);
+}
+
 // The -MAPF fallback (docs/fallback-protocol.md). While the agent is in a group the fallback
 // sets its target; ORCA still computes the velocity, so members never run into anyone. The
 // corridor tracker keeps publishing tokens (others must still see who is inside a corridor), but
@@ -166,11 +174,7 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
     return false;
   }
   if (cmd.kind == Kind::kInactive) return false;
-  if (behaviour_.dependencies) {
-    selected_.clear();
-    for (const auto& [dist, s] : ranked_) selected_.push_back(s);
-    d.token = corridors_.update(world, step, self.position, parked, inbox.claims, selected_).token;
-  }
+  if (behaviour_.dependencies) d.token = trackCorridors(world, step, self, inbox, parked).token;
   walls_.clear();
   driftOrigin_.reset();
   d.mode = AgentMode::kMapf;
@@ -211,10 +215,7 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
   walls_.clear();
   // With every corridor of its plan behind it, the tracker has nothing left to say.
   if (behaviour_.dependencies && corridors_.corridorOfInterest() >= 0) {
-    selected_.clear();
-    for (const auto& [dist, s] : ranked_) selected_.push_back(s);
-    const CorridorTracker::Outcome outcome =
-        corridors_.update(world, step, self.position, parked, inbox.claims, selected_);
+    const CorridorTracker::Outcome outcome = trackCorridors(world, step, self, inbox, parked);
     d.token = outcome.token;
     wait = outcome.wait;
     if (outcome.mouth) walls_.assign(1, *outcome.mouth);

@@ -89,6 +89,9 @@ class Agent {
   Vec2 towards(const StaticWorld& world, const Vec2& position, const Vec2& target,
                bool stopThere) const;
   Vec2 driftVelocity(const StaticWorld& world, const Vec2& position) const;
+  // CheckDependency on the neighbours selected this step.
+  CorridorTracker::Outcome trackCorridors(const StaticWorld& world, std::int64_t step,
+                                          const SelfState& self, const Inbox& inbox, bool parked);
   // The fallback's part of decide(); true when it decided the step (the agent is in a group).
   bool decideFallback(const StaticWorld& world, std::int64_t step, const SelfState& self,
                       const Inbox& inbox, bool parked, Decision& d);

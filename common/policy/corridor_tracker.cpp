@@ -1,6 +1,7 @@
 #include "common/policy/corridor_tracker.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace corca {
 
@@ -107,8 +108,7 @@ void CorridorTracker::finishTraversal() {
 bool CorridorTracker::approaching(const StaticWorld& world, const Vec2& position,
                                   const std::vector<const AgentState*>& neighbours) const {
   const Traversal& t = traversals_[next_];
-  const double reach = world.params.corridorApproach;
-  if (absSq(world.grid.centre(entryCells_[next_]) - position) <= reach * reach) return true;
+  if (atCorridor(world, position)) return true;
   // The temporary expansion: an agent waiting for this corridor, same side, extends it.
   const double nearSq = world.params.expansionReach * world.params.expansionReach;
   for (const AgentState* n : neighbours) {
@@ -118,6 +118,19 @@ bool CorridorTracker::approaching(const StaticWorld& world, const Vec2& position
     }
   }
   return false;
+}
+
+bool CorridorTracker::atCorridor(const StaticWorld& world, const Vec2& position) const {
+  const double reach = world.params.corridorApproach;
+  return absSq(world.grid.centre(entryCells_[next_]) - position) <= reach * reach;
+}
+
+std::int64_t CorridorTracker::arrivalStep(const StaticWorld& world, std::int64_t step,
+                                          const Vec2& position) const {
+  if (atCorridor(world, position)) return step;
+  const double distance = (world.grid.centre(entryCells_[next_]) - position).norm();
+  const double stride = world.params.maxSpeed * world.params.dt;
+  return step + static_cast<std::int64_t>(std::ceil(distance / stride));
 }
 
 CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::int64_t step,
@@ -150,7 +163,7 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
       case Phase::kIdle:
         if (!inside && !approaching(world, position, neighbours)) return {};
         phase_ = Phase::kClaiming;
-        claimStep_ = step;
+        claimStep_ = arrivalStep(world, step, position);
         // Nobody has seen the claim yet: keep going; the verdict comes with next step's tokens.
         return {token(TokenStatus::kClaim), false, {}};
       case Phase::kClaiming:
@@ -166,6 +179,13 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
           const Grant verdict = claims ? claims->evaluate(mine, step, batchLimit)
                                        : ClaimDigest().evaluate(mine, step, batchLimit);
           granted_ = verdict == Grant::kGo;
+          // Away from the corridor (queueing behind the waiting ones, the temporary expansion)
+          // a claim is dated by when the agent could arrive, afresh every step, so the order is
+          // that of arrival at the corridor, not at the back of the crowd: there an early
+          // claimant was buried for hundreds of steps while everyone waited for it (Gap, 200
+          // agents). Re-dated after the verdict, so that it is judged by the claim everyone saw.
+          if (!granted_ && !atCorridor(world, position))
+            claimStep_ = arrivalStep(world, step, position);
         }
         // A grant is kept until the agent is through: others already wait for it.
         if (granted_) return {token(TokenStatus::kGranted), false, {}};

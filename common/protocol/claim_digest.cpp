@@ -38,6 +38,7 @@ ClaimDigest::ClaimDigest(std::span<const CorridorToken> seen, int corridor) {
     else
       d.outside.add(t);
     if (t.status == TokenStatus::kClaim) d.claims.add(t);
+    if (t.status == TokenStatus::kGranted) d.granted.add(t.agent);
   }
 }
 
@@ -54,6 +55,9 @@ Grant ClaimDigest::evaluate(const CorridorToken& mine, std::int64_t step,
       earlierOppositeWaiting && step - oppositeClaim->claimStep > batchLimitSteps;
   const bool ownStreamInside = own.inside.anyBut(mine.agent);
   if (earlierOppositeWaiting && (!ownStreamInside || oppositeStarving)) return Grant::kWaitOpposite;
+  // One granted agent per direction at a time, whatever the order: claims away from the corridor
+  // are re-dated, so a later grant may now precede it, and two granted side by side jam the mouth.
+  if (own.granted.anyBut(mine.agent)) return Grant::kWaitEntering;
   const CorridorToken* ownOutside = own.outside.notFrom(mine.agent);
   if (ownOutside && precedes(*ownOutside, mine)) return Grant::kWaitEntering;
   return Grant::kGo;

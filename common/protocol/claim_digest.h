@@ -49,6 +49,7 @@ class ClaimDigest {
   struct Direction {
     Senders holding;   // granted or inside
     Senders inside;    // entered
+    Senders granted;   // granted, not yet inside
     Earliest claims;   // still claiming
     Earliest outside;  // claiming or granted, not yet inside
   };

@@ -18,7 +18,7 @@ Grant evaluateClaim(const CorridorToken& mine, const std::vector<CorridorToken>&
       }
     } else if (t.status == TokenStatus::kEntered) {
       ownStreamInside = true;
-    } else if (precedes(t, mine)) {
+    } else if (t.status == TokenStatus::kGranted || precedes(t, mine)) {
       earlierOwnOutside = true;
     }
   }

@@ -3,9 +3,11 @@
 //  - An agent approaching a corridor of its plan publishes a token every step, first as a claim,
 //    then, once inside, as entered; it stops publishing after it has left. Absence is release.
 //  - Tokens sent at step k are seen at step k+1 by every agent whose plan uses the corridor.
-//  - Claims are totally ordered by (claim step, agent id). A claim may proceed when no token of
-//    the opposite direction precedes it or is granted or inside (cross-corridor dependency), and
-//    no earlier claim of its own direction is still outside (enter-corridor dependency).
+//  - Claims are totally ordered by (claim step, agent id); the claim step dates the sender's
+//    arrival at the corridor (corridor_tracker.h). A claim may proceed when no token of the
+//    opposite direction precedes it or is granted or inside (cross-corridor dependency), and no
+//    earlier claim of its own direction is still outside and no other one granted
+//    (enter-corridor dependency).
 //  - A claim may also join a stream of its own direction already inside, ahead of earlier
 //    opposite claims (the paper's trailing agents), unless one of those has waited longer than
 //    the batch limit: streams keep the corridor busy in one direction instead of switching at
@@ -30,7 +32,7 @@ struct CorridorToken {
   std::int32_t agent = 0;
   std::int32_t corridor = -1;
   std::int8_t direction = 0;   // 0: from end 0 towards end 1, 1: the opposite
-  std::int64_t claimStep = 0;  // step the claim was first sent; -1 for agents starting inside
+  std::int64_t claimStep = 0;  // the sender's arrival at the corridor; -1: started inside
   TokenStatus status = TokenStatus::kClaim;
 };
 

@@ -36,6 +36,16 @@ TEST(CorridorToken, SameDirectionWaitsOnlyUntilTheEarlierOneHasEntered) {
             Grant::kGo);
 }
 
+TEST(CorridorToken, AGrantedClaimHoldsBackItsDirectionWhateverTheOrder) {
+  // Claims away from the corridor are re-dated every step, so an agent granted by an earlier
+  // date can be preceded later by a claim that came nearer: it still goes alone.
+  const CorridorToken granted = claim(1, 0, 9, TokenStatus::kGranted);
+  const CorridorToken nearer = claim(2, 0, 6);
+  EXPECT_EQ(evaluateClaim(nearer, {granted, nearer}, 10, 100), Grant::kWaitEntering);
+  EXPECT_EQ(ClaimDigest(std::vector<CorridorToken>{granted, nearer}, 0).evaluate(nearer, 10, 100),
+            Grant::kWaitEntering);
+}
+
 TEST(CorridorToken, LaterClaimJoinsItsStreamAheadOfAWaitingOppositeClaimUntilTheBatchLimit) {
   const CorridorToken inside = claim(1, 0, 2, TokenStatus::kEntered);
   const CorridorToken waiting = claim(2, 1, 3);
@@ -59,7 +69,8 @@ TEST(CorridorToken, TokensOfOtherCorridorsAndOwnStaleCopiesAreIgnored) {
 
 // A message-level simulation of the protocol: tokens sent at step k are seen at k+1, agents claim
 // at random times from random sides, enter one step after being granted, stay a random while,
-// then stop publishing. Opposite directions must never be inside together, and everyone gets in.
+// then stop publishing; some claim from afar and re-date their claims as they come nearer.
+// Opposite directions must never be inside together, and everyone gets in.
 TEST(CorridorToken, RandomRacesNeverPutOppositeDirectionsInsideTogether) {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 200; ++trial) {
@@ -73,6 +84,7 @@ TEST(CorridorToken, RandomRacesNeverPutOppositeDirectionsInsideTogether) {
       int stay = 0;
       bool granted = false;
       bool done = false;
+      int away = 0;  // steps from the corridor: such claims are re-dated until it arrives
     };
     std::vector<Sim> sims(static_cast<std::size_t>(agents));
     for (Sim& s : sims) {
@@ -81,6 +93,7 @@ TEST(CorridorToken, RandomRacesNeverPutOppositeDirectionsInsideTogether) {
       s.stay = 1 + static_cast<int>(rng() % 6);
       // Some agents arrive later, when a stream may already be inside: they may join it.
       if (rng() % 3 == 0) s.claimAt += static_cast<std::int64_t>(rng() % 30);
+      if (rng() % 2 == 0) s.away = static_cast<int>(rng() % 12);
     }
     std::vector<CorridorToken> delivered;
     for (std::int64_t step = 0; step < 400; ++step) {
@@ -90,7 +103,7 @@ TEST(CorridorToken, RandomRacesNeverPutOppositeDirectionsInsideTogether) {
         if (s.done) continue;
         if (s.claimStep == -2) {
           if (step < s.claimAt) continue;
-          s.claimStep = step;
+          s.claimStep = step + s.away;
           sent.push_back(claim(i, s.direction, s.claimStep));
           continue;
         }
@@ -113,7 +126,12 @@ TEST(CorridorToken, RandomRacesNeverPutOppositeDirectionsInsideTogether) {
             sent.push_back(claim(i, s.direction, s.claimStep, TokenStatus::kGranted));
           }
         } else {
-          sent.push_back(mine);
+          // Waiting away from the corridor, it edges nearer and its claim is dated afresh.
+          if (s.away > 0) {
+            --s.away;
+            s.claimStep = step + s.away;
+          }
+          sent.push_back(claim(i, s.direction, s.claimStep));
         }
       }
       int inside[2] = {0, 0};

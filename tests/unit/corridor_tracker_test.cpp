@@ -1,0 +1,101 @@
+// CheckDependency's claims (corridor_tracker.h): when a claim is dated and when it is re-dated.
+#include "common/policy/corridor_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/unit/test_grids.h"
+
+namespace corca {
+namespace {
+
+// Two 3 x 5 rooms joined by a one-cell door, crossed from left to right along the middle row.
+struct DoorCrossing {
+  DoorCrossing()
+      : world(test::gridFromRows({
+                  "@@@@@@@@@",
+                  "@...@...@",
+                  "@...@...@",
+                  "@.......@",
+                  "@...@...@",
+                  "@...@...@",
+                  "@@@@@@@@@",
+              }),
+              Params{}) {
+    for (int x = 1; x <= 7; ++x) plan.guidance.push_back(Cell{x, 3});
+    plan.traversals = corridorTraversals(world.corridors, plan.guidance);
+  }
+
+  Vec2 at(int x) const { return world.grid.centre(Cell{x, 3}); }
+  int door() const { return world.corridors.corridorAt(Cell{4, 3}); }
+  CorridorToken token(std::int32_t agent, int direction, std::int64_t claimStep,
+                      TokenStatus status = TokenStatus::kClaim) const {
+    return CorridorToken{agent, door(), static_cast<std::int8_t>(direction), claimStep, status};
+  }
+  // Someone waiting for the door from the left, next to the cell at x: the queue this agent joins.
+  AgentState waitingAt(Vec2 position) const {
+    AgentState s;
+    s.id = 9;
+    s.position = position;
+    s.mode = AgentMode::kDrift;
+    s.waitingCorridor = door();
+    s.waitingDirection = static_cast<std::int8_t>(plan.traversals.front().direction);
+    return s;
+  }
+
+  StaticWorld world;
+  AgentPlan plan;
+};
+
+// The verdicts a bus would hand over: the rule applied to the tokens delivered this step.
+struct DigestVerdicts : ClaimVerdicts {
+  DigestVerdicts(const std::vector<CorridorToken>& seen, int corridor) : digest(seen, corridor) {}
+  Grant evaluate(const CorridorToken& mine, std::int64_t step, std::int64_t limit) const override {
+    return digest.evaluate(mine, step, limit);
+  }
+  ClaimDigest digest;
+};
+
+TEST(CorridorTracker, ClaimAtTheCorridorIsDatedByItsStepAndKeepsItsDate) {
+  DoorCrossing f;
+  ASSERT_EQ(f.plan.traversals.size(), 1u);
+  const int direction = f.plan.traversals.front().direction;
+  CorridorTracker tracker(0, f.plan);
+  const auto first = tracker.update(f.world, 5, f.at(3), false, nullptr, {});
+  ASSERT_TRUE(first.token);
+  EXPECT_EQ(first.token->claimStep, 5);
+  // An earlier opposite claim makes it wait; its own claim keeps the date everyone has seen.
+  const std::vector<CorridorToken> seen = {f.token(1, 1 - direction, 2), *first.token};
+  const DigestVerdicts verdicts(seen, f.door());
+  const auto second = tracker.update(f.world, 6, f.at(3), false, &verdicts, {});
+  EXPECT_TRUE(second.wait);
+  ASSERT_TRUE(second.token);
+  EXPECT_EQ(second.token->claimStep, 5);
+}
+
+TEST(CorridorTracker, ClaimBehindTheQueueIsDatedByArrivalAndReDatedWhileItWaits) {
+  DoorCrossing f;
+  const int direction = f.plan.traversals.front().direction;
+  CorridorTracker tracker(0, f.plan);
+  // Three metres from the door, it claims only because it joins someone waiting there.
+  const Vec2 back = f.at(1);
+  const AgentState queue = f.waitingAt(back + Vec2(0.8, 0.0));
+  const auto first = tracker.update(f.world, 10, back, false, nullptr, {&queue});
+  ASSERT_TRUE(first.token);
+  EXPECT_EQ(first.token->claimStep, 10 + 30);  // 3 m at 1 m/s in steps of 0.1 s
+  // A later claimant standing at the door precedes it; waiting, it is dated afresh.
+  const std::vector<CorridorToken> seen = {f.token(1, direction, 11), *first.token};
+  const DigestVerdicts verdicts(seen, f.door());
+  const auto second = tracker.update(f.world, 11, back, false, &verdicts, {&queue});
+  EXPECT_TRUE(second.wait);
+  ASSERT_TRUE(second.token);
+  EXPECT_EQ(second.token->claimStep, 11 + 30);
+  // Granted (nobody else claims), the date is frozen: others wait for it by that date.
+  const auto third = tracker.update(f.world, 12, back, false, nullptr, {&queue});
+  EXPECT_FALSE(third.wait);
+  ASSERT_TRUE(third.token);
+  EXPECT_EQ(third.token->status, TokenStatus::kGranted);
+  EXPECT_EQ(third.token->claimStep, 11 + 30);
+}
+
+}  // namespace
+}  // namespace corca

@@ -139,6 +139,30 @@ TEST(FallbackTrigger, NudgedOffItsGoalAParkedAgentStartsAFreshWindow) {
   EXPECT_EQ(d.stallFor(1, 24).requests.size(), 1u);
 }
 
+// Two agents whose goals lie side by side in a one-cell aisle push each other off in turn, at
+// full speed: the steps spent pushed more than a cell off the goal add up across the parking in
+// between, until the agent counts as stalled. Nudged by less than a cell, it never does.
+TEST(FallbackTrigger, PushedOffItsGoalInTurnsAnAgentStallsWithoutProgress) {
+  const auto takeTurns = [](double pushedBy) {
+    Driver d;  // window 5: no progress for 20 steps counts as stalled
+    d.self.goal = d.self.position;
+    d.self.speed = 0.8;
+    d.neighbours = {stalledNeighbour(7, Vec2(3.5, 5.5))};
+    const Vec2 goal = d.self.goal;
+    for (int k = 0; k < 60; ++k) {
+      const bool parked = k % 6 < 3;
+      d.self.parked = parked;
+      d.self.position = parked ? goal : goal + Vec2(pushedBy, 0.0);
+      FallbackOutbox out;
+      d.step(k, FallbackInbox{}, out);
+      if (!out.requests.empty()) return k;
+    }
+    return -1;
+  };
+  EXPECT_GT(takeTurns(2.0), 20);
+  EXPECT_EQ(takeTurns(0.5), -1);
+}
+
 TEST(FallbackTrigger, NoStalledNeighbourOrAMovingAgentStartsNothing) {
   Driver alone;
   alone.neighbours = {AgentState{}};  // seen, not stalled

@@ -108,15 +108,22 @@ FallbackCommand FallbackController::update(const StaticWorld& world, const Fallb
     case FallbackPhase::kNone: {
       // A parked agent is not moving and counts as stalled for its neighbours. Nudged off its goal
       // by a passing neighbour, it is not stalled itself: it had been waiting at its goal, not
-      // stuck on its way. Without a fresh window it started a group the step it left the goal
-      // tolerance (most of the calls on Gap at 200 agents).
-      if (parkedLastStep_ && !self.parked) meter_.reset();
+      // stuck on its way. Without a fresh speed window it started a group the step it left the
+      // goal tolerance (most of the calls on Gap at 200 agents).
+      if (parkedLastStep_ && !self.parked) meter_.resetSpeeds();
+      parkedOnce_ = parkedOnce_ || self.parked;
       parkedLastStep_ = self.parked;
       meter_.add(self.speed);
+      const double toGoal = (self.goal - self.position).norm();
+      // Steps without progress count on across parking, but not while parked or nudged less than
+      // a cell off the goal: two agents whose goals lie side by side in a one-cell aisle, each
+      // pushing the other off its goal in turn, never stayed off it long enough to count as
+      // stalled, and pushed each other to and fro for good (warehouse, 200 agents, instance 18).
+      const bool nearItsGoal = parkedOnce_ && toGoal < world.grid.cellSize();
       if (self.waiting)
         meter_.restartProgress();
-      else
-        meter_.addDistance((self.goal - self.position).norm());
+      else if (!self.parked && !nearItsGoal)
+        meter_.addDistance(toGoal);
       // Waiting for a corridor is C-ORCA*'s own remedy, not a deadlock: such an agent is not
       // stalled, and a crowd next to one is queueing behind it (queueingNeighbour).
       stalled_ = !self.waiting && meter_.stalled(params.mapfStallSpeed);

@@ -125,6 +125,7 @@ class FallbackController {
   StallMeter meter_;
   bool stalled_ = false;
   bool parkedLastStep_ = false;
+  bool parkedOnce_ = false;  // has been at its goal
   bool queueing_ = false;
   FallbackPhase phase_ = FallbackPhase::kNone;
   FallbackGroupKey group_;

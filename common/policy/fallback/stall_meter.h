@@ -41,11 +41,15 @@ class StallMeter {
   // Forget the history: a fresh window must fill before the agent counts as stalled again, so a
   // dissolved group cannot re-trigger on speeds recorded before or during its fallback.
   void reset() {
+    resetSpeeds();
+    restartProgress();
+  }
+  // Forget the speeds only: the count of steps without progress goes on.
+  void resetSpeeds() {
     std::fill(speeds_.begin(), speeds_.end(), 0.0);
     sum_ = 0.0;
     next_ = 0;
     count_ = 0;
-    restartProgress();
   }
   // A full window whose mean speed is below `threshold`, or no progress for noProgressWindow.
   bool stalled(double threshold) const {

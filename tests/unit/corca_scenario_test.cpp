@@ -30,19 +30,6 @@ std::shared_ptr<const StaticWorld> corcaWorld(const Grid& grid) {
   return std::make_shared<const StaticWorld>(grid, corcaParams());
 }
 
-// Two 3 x 5 rooms joined by a one-cell opening at (4, 3).
-Grid twoRoomsWithADoor() {
-  return test::gridFromRows({
-      "@@@@@@@@@",
-      "@...@...@",
-      "@...@...@",
-      "@.......@",
-      "@...@...@",
-      "@...@...@",
-      "@@@@@@@@@",
-  });
-}
-
 // A C-ORCA* agent parked at its goal, cell (3, 3) of an open grid, for the yield tests.
 struct ParkedInTheOpen {
   explicit ParkedInTheOpen(int rows)
@@ -185,7 +172,7 @@ TEST(CorcaScenario, AgentWaitingInAOneCellAisleBacksAwayForTheOneLeaving) {
 // stands there is no room to either side, but its cell has room. It must step aside into its cell;
 // backing ahead of the pusher walks it into the mouth it may not cross, and both stay jammed.
 TEST(CorcaScenario, AgentWaitingBesideAMouthStepsAsideForTheOneGrantedBehindIt) {
-  const Grid grid = twoRoomsWithADoor();
+  const Grid grid = test::twoRoomsWithADoor();
   auto world = corcaWorld(grid);
   const Vec2 pusherAt(2.95, 3.45);
   const Vec2 waiterAt(3.95, 3.6);
@@ -223,7 +210,7 @@ TEST(CorcaScenario, AgentWaitingBesideAMouthStepsAsideForTheOneGrantedBehindIt) 
 // the move nearby. Drifting back, claimants at a warehouse crossing crept up on the agent granted
 // the aisle, whose ORCA then held it short of the crossing's centre for good.
 TEST(CorcaScenario, WaitingAgentDriftsBackOnlyWithNobodyOnTheMoveNearby) {
-  const Grid grid = twoRoomsWithADoor();
+  const Grid grid = test::twoRoomsWithADoor();
   auto world = corcaWorld(grid);
   const Vec2 origin(3.45, 3.5);
   const std::vector<AgentTask> tasks = {{Vec2(1.5, 3.5), grid.centre({1, 1}), 2},

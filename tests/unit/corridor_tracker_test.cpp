@@ -10,17 +10,7 @@ namespace {
 
 // Two 3 x 5 rooms joined by a one-cell door, crossed from left to right along the middle row.
 struct DoorCrossing {
-  DoorCrossing()
-      : world(test::gridFromRows({
-                  "@@@@@@@@@",
-                  "@...@...@",
-                  "@...@...@",
-                  "@.......@",
-                  "@...@...@",
-                  "@...@...@",
-                  "@@@@@@@@@",
-              }),
-              Params{}) {
+  DoorCrossing() : world(test::twoRoomsWithADoor(), Params{}) {
     for (int x = 1; x <= 7; ++x) plan.guidance.push_back(Cell{x, 3});
     plan.traversals = corridorTraversals(world.corridors, plan.guidance);
   }

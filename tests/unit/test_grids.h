@@ -43,4 +43,17 @@ inline Grid twoRooms() {
   });
 }
 
+// Two 3 x 5 rooms joined by a one-cell opening at (4, 3).
+inline Grid twoRoomsWithADoor() {
+  return gridFromRows({
+      "@@@@@@@@@",
+      "@...@...@",
+      "@...@...@",
+      "@.......@",
+      "@...@...@",
+      "@...@...@",
+      "@@@@@@@@@",
+  });
+}
+
 }  // namespace corca::test

@@ -118,6 +118,22 @@ TEST(FallbackTrigger, NextToAQueueOnlyTheGrantedAgentStartsOne) {
   EXPECT_EQ(granted.stallFor(5).requests.size(), 1u);
 }
 
+// Waiting agents never count as stalled, so the agent granted the corridor they wait for has no
+// stalled partner among them: next to its queue it needs none.
+TEST(FallbackTrigger, TheGrantedAgentNeedsNoStalledPartnerNextToItsQueue) {
+  AgentState waiter;
+  waiter.id = 7;
+  waiter.position = Vec2(6.5, 5.5);
+  waiter.mode = AgentMode::kDrift;
+  Driver granted;
+  granted.neighbours = {waiter};
+  granted.self.granted = true;
+  EXPECT_EQ(granted.stallFor(5).requests.size(), 1u);
+  Driver claimant;
+  claimant.neighbours = {waiter};
+  EXPECT_TRUE(claimant.stallFor(20).requests.empty());
+}
+
 TEST(FallbackTrigger, ParkedAgentsNeverStartOne) {
   Driver d;
   d.self.parked = true;
@@ -161,6 +177,20 @@ TEST(FallbackTrigger, PushedOffItsGoalInTurnsAnAgentStallsWithoutProgress) {
   };
   EXPECT_GT(takeTurns(2.0), 20);
   EXPECT_EQ(takeTurns(0.5), -1);
+}
+
+// Granted after a long wait for a corridor, an agent sets off: the steps it waited are left out
+// of its speed window, so it stalls only once the steps it did not wait fill a window.
+TEST(FallbackTrigger, StepsSpentWaitingForACorridorAreLeftOutOfTheWindow) {
+  Driver d;  // window 5
+  d.neighbours = {stalledNeighbour(7, Vec2(6.5, 5.5))};
+  EXPECT_TRUE(d.stallFor(3).requests.empty());
+  d.self.waiting = true;
+  EXPECT_TRUE(d.stallFor(20, 3).requests.empty());
+  d.self.waiting = false;
+  d.self.granted = true;
+  EXPECT_TRUE(d.stallFor(1, 23).requests.empty());
+  EXPECT_EQ(d.stallFor(1, 24).requests.size(), 1u);
 }
 
 TEST(FallbackTrigger, NoStalledNeighbourOrAMovingAgentStartsNothing) {

@@ -113,17 +113,22 @@ FallbackCommand FallbackController::update(const StaticWorld& world, const Fallb
       if (parkedLastStep_ && !self.parked) meter_.resetSpeeds();
       parkedOnce_ = parkedOnce_ || self.parked;
       parkedLastStep_ = self.parked;
-      meter_.add(self.speed);
       const double toGoal = (self.goal - self.position).norm();
       // Steps without progress count on across parking, but not while parked or nudged less than
       // a cell off the goal: two agents whose goals lie side by side in a one-cell aisle, each
       // pushing the other off its goal in turn, never stayed off it long enough to count as
       // stalled, and pushed each other to and fro for good (warehouse, 200 agents, instance 18).
       const bool nearItsGoal = parkedOnce_ && toGoal < world.grid.cellSize();
-      if (self.waiting)
+      // The steps spent waiting for a corridor are left out of the speed window: granted after a
+      // long wait, an agent's window was full of the wait's zero speeds, and it started a group
+      // the step it set off (most of the calls on Gap at 200 agents once claims were dated by
+      // arrival). Waiting restarts the progress count.
+      if (self.waiting) {
         meter_.restartProgress();
-      else if (!self.parked && !nearItsGoal)
-        meter_.addDistance(toGoal);
+      } else {
+        meter_.add(self.speed);
+        if (!self.parked && !nearItsGoal) meter_.addDistance(toGoal);
+      }
       // Waiting for a corridor is C-ORCA*'s own remedy, not a deadlock: such an agent is not
       // stalled, and a crowd next to one is queueing behind it (queueingNeighbour).
       stalled_ = !self.waiting && meter_.stalled(params.mapfStallSpeed);
@@ -133,9 +138,13 @@ FallbackCommand FallbackController::update(const StaticWorld& world, const Fallb
         return hold;
       }
       // Parked agents never start a group: only agents still on their way are deadlocked. Next to
-      // a queue an agent starts none either, unless it is the granted one the queue waits for.
-      if (self.parked || !stalled_ || !stalledNeighbour(self) ||
-          (queueingNeighbour(self) && !self.granted))
+      // a queue an agent starts none either, unless it is the granted one the queue waits for;
+      // that one needs no stalled partner: the queue is held still for it by the protocol, so
+      // it never counts as stalled, and a claimant standing on its way to the door would wait
+      // for it for good (room, 50 agents, instance 10).
+      const bool queueNearby = queueingNeighbour(self);
+      const bool partner = stalledNeighbour(self) || (self.granted && queueNearby);
+      if (self.parked || !stalled_ || !partner || (queueNearby && !self.granted))
         return FallbackCommand{};
       stalled_ = false;
       phase_ = FallbackPhase::kCollecting;

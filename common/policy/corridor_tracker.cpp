@@ -125,12 +125,11 @@ bool CorridorTracker::atCorridor(const StaticWorld& world, const Vec2& position)
   return absSq(world.grid.centre(entryCells_[next_]) - position) <= reach * reach;
 }
 
-std::int64_t CorridorTracker::arrivalStep(const StaticWorld& world, std::int64_t step,
-                                          const Vec2& position) const {
-  if (atCorridor(world, position)) return step;
+std::int64_t CorridorTracker::stepsToArrive(const StaticWorld& world, const Vec2& position) const {
+  if (atCorridor(world, position)) return 0;
   const double distance = (world.grid.centre(entryCells_[next_]) - position).norm();
   const double stride = world.params.maxSpeed * world.params.dt;
-  return step + static_cast<std::int64_t>(std::ceil(distance / stride));
+  return static_cast<std::int64_t>(std::ceil(distance / stride));
 }
 
 CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::int64_t step,
@@ -163,7 +162,7 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
       case Phase::kIdle:
         if (!inside && !approaching(world, position, neighbours)) return {};
         phase_ = Phase::kClaiming;
-        claimStep_ = arrivalStep(world, step, position);
+        claimStep_ = step + stepsToArrive(world, position);
         // Nobody has seen the claim yet: keep going; the verdict comes with next step's tokens.
         return {token(TokenStatus::kClaim), false, {}};
       case Phase::kClaiming:
@@ -184,8 +183,9 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
           // that of arrival at the corridor, not at the back of the crowd: there an early
           // claimant was buried for hundreds of steps while everyone waited for it (Gap, 200
           // agents). Re-dated after the verdict, so that it is judged by the claim everyone saw.
-          if (!granted_ && !atCorridor(world, position))
-            claimStep_ = arrivalStep(world, step, position);
+          if (!granted_)
+            if (const std::int64_t away = stepsToArrive(world, position); away > 0)
+              claimStep_ = step + away;
         }
         // A grant is kept until the agent is through: others already wait for it.
         if (granted_) return {token(TokenStatus::kGranted), false, {}};

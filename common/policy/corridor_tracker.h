@@ -58,8 +58,8 @@ class CorridorTracker {
                    const std::vector<const AgentState*>& neighbours) const;
   // Within corridor_approach of the corridor's first cell.
   bool atCorridor(const StaticWorld& world, const Vec2& position) const;
-  // The date of a claim sent at `step`: then, at the corridor; else the step it could get there.
-  std::int64_t arrivalStep(const StaticWorld& world, std::int64_t step, const Vec2& position) const;
+  // Steps until the agent could be at the corridor: 0 when it is; a claim is dated step + this.
+  std::int64_t stepsToArrive(const StaticWorld& world, const Vec2& position) const;
   CorridorToken token(TokenStatus status) const;
   void finishTraversal();
   void trackProgress(Cell cell);

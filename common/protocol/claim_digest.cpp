@@ -33,10 +33,7 @@ ClaimDigest::ClaimDigest(std::span<const CorridorToken> seen, int corridor) {
     if (t.corridor != corridor) continue;
     Direction& d = directions_[slot(t.direction)];
     if (t.status != TokenStatus::kClaim) d.holding.add(t.agent);
-    if (t.status == TokenStatus::kEntered)
-      d.inside.add(t.agent);
-    else
-      d.outside.add(t);
+    if (t.status == TokenStatus::kEntered) d.inside.add(t.agent);
     if (t.status == TokenStatus::kClaim) d.claims.add(t);
     if (t.status == TokenStatus::kGranted) d.granted.add(t.agent);
   }
@@ -58,8 +55,9 @@ Grant ClaimDigest::evaluate(const CorridorToken& mine, std::int64_t step,
   // One granted agent per direction at a time, whatever the order: claims away from the corridor
   // are re-dated, so a later grant may now precede it, and two granted side by side jam the mouth.
   if (own.granted.anyBut(mine.agent)) return Grant::kWaitEntering;
-  const CorridorToken* ownOutside = own.outside.notFrom(mine.agent);
-  if (ownOutside && precedes(*ownOutside, mine)) return Grant::kWaitEntering;
+  // With nobody else granted, whoever else of this direction is outside is still claiming.
+  const CorridorToken* ownEarlier = own.claims.notFrom(mine.agent);
+  if (ownEarlier && precedes(*ownEarlier, mine)) return Grant::kWaitEntering;
   return Grant::kGo;
 }
 

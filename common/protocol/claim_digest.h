@@ -47,11 +47,10 @@ class ClaimDigest {
     const CorridorToken* notFrom(std::int32_t agent) const;
   };
   struct Direction {
-    Senders holding;   // granted or inside
-    Senders inside;    // entered
-    Senders granted;   // granted, not yet inside
-    Earliest claims;   // still claiming
-    Earliest outside;  // claiming or granted, not yet inside
+    Senders holding;  // granted or inside
+    Senders inside;   // entered
+    Senders granted;  // granted, not yet inside
+    Earliest claims;  // still claiming
   };
   Direction directions_[2];
 };

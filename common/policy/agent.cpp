@@ -10,6 +10,15 @@ namespace {
 // How far beyond a pusher's reach an agent on the move keeps a drifting one from drifting back, m.
 constexpr double kDriftHoldMargin = 0.5;
 
+// Outside every corridor, next to one.
+bool atCorridorMouth(const StaticWorld& world, const Vec2& point) {
+  const Cell cell = world.grid.cellAt(point);
+  if (world.corridors.corridorAt(cell) >= 0) return false;
+  for (const Cell& o : kFourNeighbourOffsets)
+    if (world.corridors.corridorAt(Cell{cell.x + o.x, cell.y + o.y}) >= 0) return true;
+  return false;
+}
+
 }  // namespace
 
 Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour)
@@ -74,21 +83,76 @@ std::optional<Vec2> Agent::yieldTarget(const StaticWorld& world, const Vec2& pos
   const double heldUpSpeedSq = 0.01 * world.params.maxSpeed * world.params.maxSpeed;
   for (const auto& [d, s] : ranked_) {
     if (s->mode == AgentMode::kParked) continue;
-    if (absSq(s->waypoint - goal_) < sameCellSq) return s->position;
+    if (absSq(s->waypoint - goal_) < sameCellSq) return yieldPoint(world, position, *s);
     const bool close = d < pressedSq || (d < heldUpSq && absSq(s->velocity) < heldUpSpeedSq);
     if (close && s->preferredVelocity.dot(position - s->position) > 0.0 &&
         distSqPointSegment(s->position, s->waypoint, goal_) < body * body) {
-      return s->position;
+      return yieldPoint(world, position, *s);
     }
   }
   return std::nullopt;
+}
+
+// Where to yield to: the neighbour's position, as the paper has it, unless that would take the
+// agent into a corridor without a token, in the way of a direction that may be granted: when the
+// neighbour stands in one, or the agent's goal is at a corridor's mouth, where yielding by
+// changing places with the neighbours heading in was how it ended up in the corridor (Gap, 200
+// agents: pushed through the opening and back for thousands of steps). It steps aside off the
+// neighbour's line instead, where there is room outside every corridor.
+Vec2 Agent::yieldPoint(const StaticWorld& world, const Vec2& position, const AgentState& s) const {
+  const Grid& grid = world.grid;
+  const CorridorMap& corridors = world.corridors;
+  if (absSq(s.preferredVelocity) <= 0.0) return s.position;
+  if (corridors.corridorAt(grid.cellAt(s.position)) < 0 && !atCorridorMouth(world, goal_))
+    return s.position;
+  const Vec2 unit = s.preferredVelocity.normalized();
+  Vec2 side(-unit.y(), unit.x());
+  if (side.dot(position - s.position) < 0.0) side = -side;
+  const double body = 2.0 * world.params.velocityRadius();
+  for (const Vec2& dir : {side, Vec2(-side)}) {
+    const Vec2 to = position + body * dir;
+    if (corridors.corridorAt(grid.cellAt(to)) < 0 &&
+        lineOfSight(grid, position, to, world.params.radius))
+      return to;
+  }
+  return s.position;
+}
+
+// A neighbour on the move whose way leads through `corridor` (it stands in it, or its waypoint
+// lies in the corridor or next to one of its ends), with `position` ahead on its line within a
+// body's width. The one passing through the corridor an agent waits for must get out at the far
+// mouth, where the agents waiting in the other direction stand; when they only give way once it
+// is within a body of them, its ORCA sees them as a wall across the exit from the other end and
+// it is pressed back into its own queue (Gap, 200 agents).
+bool Agent::headsThrough(const StaticWorld& world, const AgentState& s, int corridor,
+                         const Vec2& position) const {
+  if (corridor < 0 || s.mode == AgentMode::kParked) return false;
+  const Grid& grid = world.grid;
+  const CorridorMap& map = world.corridors;
+  const auto nearCorridor = [&](const Vec2& p) {
+    const Cell c = grid.cellAt(p);
+    if (map.corridorAt(c) == corridor) return true;
+    for (const CorridorEnd& end : map.corridors()[static_cast<std::size_t>(corridor)].ends)
+      if (end.outside && *end.outside == c) return true;
+    return false;
+  };
+  if (!nearCorridor(s.waypoint) && !nearCorridor(s.position)) return false;
+  const double speedSq = absSq(s.preferredVelocity);
+  if (speedSq <= 0.0) return false;
+  const Vec2 ahead = position - s.position;
+  const double along = ahead.dot(s.preferredVelocity);
+  const double lateralSq = absSq(ahead) - along * along / speedSq;
+  const double body = 2.0 * world.params.velocityRadius();
+  return lateralSq < body * body;
 }
 
 // Algorithm 5, drift mode: give way to the neighbourhood, or ease back towards where the wait
 // began. The neighbour that counts is the one of largest preferred velocity among those close by,
 // heading into this agent and not drifting themselves (their published preferred velocity is
 // prefVORCA towards their waypoint, as in the paper). Other drifters do not count: copying them
-// lets a waiting crowd reinforce its own motion and wander off as a flock.
+// lets a waiting crowd reinforce its own motion and wander off as a flock. With nobody close by
+// pushing, one further off that heads through the awaited corridor with this agent on its line
+// counts (headsThrough).
 Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const {
   if (!behaviour_.drift) return Vec2::Zero();
   const AgentState* strongest = nullptr;
@@ -97,14 +161,20 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
   const double pushReach = 2.0 * world.params.velocityRadius() + world.params.expansionReach;
   const double holdReach = pushReach + kDriftHoldMargin;
   bool activeNearby = false;
+  const AgentState* through = nullptr;
+  const int awaited = corridors_.corridorOfInterest();
   for (const auto& [d, s] : ranked_) {
-    if (s->mode == AgentMode::kDrift || d > holdReach * holdReach) continue;
-    activeNearby = true;
+    if (s->mode == AgentMode::kDrift) continue;
+    if (d <= holdReach * holdReach) activeNearby = true;
     if (s->preferredVelocity.dot(position - s->position) <= 0.0) continue;
-    if (d > pushReach * pushReach) continue;
-    if (!strongest || absSq(s->preferredVelocity) > absSq(strongest->preferredVelocity))
-      strongest = s;
+    if (d <= pushReach * pushReach) {
+      if (!strongest || absSq(s->preferredVelocity) > absSq(strongest->preferredVelocity))
+        strongest = s;
+    } else if (!through && headsThrough(world, *s, awaited, position)) {
+      through = s;
+    }
   }
+  if (!strongest) strongest = through;
   if (strongest) {
     // Step aside from the pusher's line at the pusher's speed. Copying its velocity, as the paper
     // does, carries waiting agents ahead of it; at a corridor mouth that walks them into the

@@ -86,9 +86,12 @@ class Agent {
   void selectNeighbours(const StaticWorld& world, const SelfState& self,
                         const std::vector<const AgentState*>& seen);
   std::optional<Vec2> yieldTarget(const StaticWorld& world, const Vec2& position) const;
+  Vec2 yieldPoint(const StaticWorld& world, const Vec2& position, const AgentState& s) const;
   Vec2 towards(const StaticWorld& world, const Vec2& position, const Vec2& target,
                bool stopThere) const;
   Vec2 driftVelocity(const StaticWorld& world, const Vec2& position) const;
+  bool headsThrough(const StaticWorld& world, const AgentState& s, int corridor,
+                    const Vec2& position) const;
   // CheckDependency on the neighbours selected this step.
   CorridorTracker::Outcome trackCorridors(const StaticWorld& world, std::int64_t step,
                                           const SelfState& self, const Inbox& inbox, bool parked);

@@ -125,9 +125,13 @@ bool CorridorTracker::atCorridor(const StaticWorld& world, const Vec2& position)
   return absSq(world.grid.centre(entryCells_[next_]) - position) <= reach * reach;
 }
 
+double CorridorTracker::distanceToEntry(const StaticWorld& world, const Vec2& position) const {
+  return (world.grid.centre(entryCells_[next_]) - position).norm();
+}
+
 std::int64_t CorridorTracker::stepsToArrive(const StaticWorld& world, const Vec2& position) const {
   if (atCorridor(world, position)) return 0;
-  const double distance = (world.grid.centre(entryCells_[next_]) - position).norm();
+  const double distance = distanceToEntry(world, position);
   const double stride = world.params.maxSpeed * world.params.dt;
   return static_cast<std::int64_t>(std::ceil(distance / stride));
 }
@@ -178,6 +182,10 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
           const Grant verdict = claims ? claims->evaluate(mine, step, batchLimit)
                                        : ClaimDigest().evaluate(mine, step, batchLimit);
           granted_ = verdict == Grant::kGo;
+          if (granted_) {
+            grantBest_ = distanceToEntry(world, position);
+            grantProgressStep_ = step;
+          }
           // Away from the corridor (queueing behind the waiting ones, the temporary expansion)
           // a claim is dated by when the agent could arrive, afresh every step, so the order is
           // that of arrival at the corridor, not at the back of the crowd: there an early
@@ -187,8 +195,22 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
             if (const std::int64_t away = stepsToArrive(world, position); away > 0)
               claimStep_ = step + away;
         }
-        // A grant is kept until the agent is through: others already wait for it.
-        if (granted_) return {token(TokenStatus::kGranted), false, {}};
+        // A grant is kept until the agent is through, as long as it gets nearer: the others of
+        // its direction hold back for it. One that cannot get to the corridor, pressed back by
+        // the crowd that gathered at the mouth after its grant, gives the grant up and claims
+        // afresh, dated now, so that one already at the mouth goes first (Gap, 200 agents: held
+        // for hundreds of steps, the grant ended in a fallback the crowd was too dense to solve).
+        if (granted_) {
+          const double distance = distanceToEntry(world, position);
+          if (distance < grantBest_ - kGrantProgress) {
+            grantBest_ = distance;
+            grantProgressStep_ = step;
+          }
+          if (step - grantProgressStep_ < kGrantPatienceSteps)
+            return {token(TokenStatus::kGranted), false, {}};
+          granted_ = false;
+          claimStep_ = step + stepsToArrive(world, position);
+        }
         return {token(TokenStatus::kClaim), true, mouth(world.grid)};
       case Phase::kInside:
         if (inside) return {token(TokenStatus::kEntered), false, {}};

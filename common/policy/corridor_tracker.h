@@ -60,6 +60,7 @@ class CorridorTracker {
   bool atCorridor(const StaticWorld& world, const Vec2& position) const;
   // Steps until the agent could be at the corridor: 0 when it is; a claim is dated step + this.
   std::int64_t stepsToArrive(const StaticWorld& world, const Vec2& position) const;
+  double distanceToEntry(const StaticWorld& world, const Vec2& position) const;
   CorridorToken token(TokenStatus status) const;
   void finishTraversal();
   void trackProgress(Cell cell);
@@ -77,6 +78,12 @@ class CorridorTracker {
   Phase phase_ = Phase::kIdle;
   std::int64_t claimStep_ = 0;
   bool granted_ = false;
+  // A granted agent that has not got kGrantProgress m nearer the corridor for
+  // kGrantPatienceSteps gives the grant up.
+  static constexpr double kGrantProgress = 0.5;
+  static constexpr std::int64_t kGrantPatienceSteps = 100;
+  double grantBest_ = 0.0;
+  std::int64_t grantProgressStep_ = 0;
 };
 
 }  // namespace corca

@@ -1,6 +1,8 @@
 // Whole-run scenarios of the C-ORCA* behaviours on tiny maps.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/engine/local_bus.h"
 #include "common/engine/simulation.h"
 #include "tests/unit/test_grids.h"
@@ -112,6 +114,44 @@ TEST(CorcaScenario, AgentParkedOnANeighboursWaypointYields) {
   EXPECT_LT(stay.preferredVelocity.norm(), 1e-9);
 }
 
+// Parked at a door's mouth, an agent does not yield by changing places with the neighbours whose
+// way leads through its goal: that took it into the door without a token, in the way of whoever
+// is granted it. It steps aside off the neighbour's line, outside the door.
+TEST(CorcaScenario, AgentParkedAtAMouthYieldsAsideNotIntoTheCorridor) {
+  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const Vec2 goal = world.grid.centre({5, 3});
+  const auto yieldTo = [&](Vec2 from, Vec2 heading) {
+    Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
+    AgentState coming;
+    coming.id = 1;
+    coming.position = from;
+    coming.waypoint = goal;
+    coming.preferredVelocity = heading;
+    coming.mode = AgentMode::kOrca;
+    Inbox inbox;
+    inbox.states = {&coming};
+    return parked.decide(world, 0, SelfState{goal, Vec2::Zero()}, inbox).waypoint;
+  };
+  for (const Vec2& to : {yieldTo(world.grid.centre({4, 3}), Vec2(1.0, 0.0)),      // out of it
+                         yieldTo(world.grid.centre({6, 3}), Vec2(-1.0, 0.0))}) {  // heading in
+    EXPECT_EQ(world.corridors.corridorAt(world.grid.cellAt(to)), -1);
+    EXPECT_NEAR(to.x(), goal.x(), 1e-9);
+    EXPECT_GT(std::abs(to.y() - goal.y()), 0.5);
+  }
+  // Away from any corridor it changes places, as the paper has it.
+  const Vec2 open = world.grid.centre({6, 1});
+  Agent parked(0, open, AgentPlan{{open}, {}, {}}, behaviourOf(Algorithm::kCorca));
+  AgentState coming;
+  coming.id = 1;
+  coming.position = world.grid.centre({7, 1});
+  coming.waypoint = open;
+  coming.preferredVelocity = Vec2(-1.0, 0.0);
+  Inbox inbox;
+  inbox.states = {&coming};
+  const Decision d = parked.decide(world, 0, SelfState{open, Vec2::Zero()}, inbox);
+  EXPECT_TRUE(d.waypoint.isApprox(coming.position));
+}
+
 // ORCA keeps an agent heading straight at a parked one creeping towards it, never pressed
 // against it: held up that close, it still makes the parked agent give way.
 TEST(CorcaScenario, AgentParkedInFrontOfAHeldUpNeighbourYields) {
@@ -204,6 +244,49 @@ TEST(CorcaScenario, AgentWaitingBesideAMouthStepsAsideForTheOneGrantedBehindIt) 
   EXPECT_EQ(wait.mode, AgentMode::kDrift);
   EXPECT_GT(wait.preferredVelocity.norm(), 0.5);
   EXPECT_LE(wait.preferredVelocity.x(), 0.0) << "walks into the mouth";
+}
+
+// The agent granted the door must get out at the far mouth, where the agents waiting to come the
+// other way stand. One standing on its line steps aside while it is still in the room beyond;
+// giving way only once it was a body away, they held it pressed back into its own queue.
+TEST(CorcaScenario, AgentWaitingAtTheFarMouthStepsOffTheLineOfOneComingThrough) {
+  const Grid grid = test::twoRoomsWithADoor();
+  auto world = corcaWorld(grid);
+  const Vec2 waiterAt = grid.centre({5, 3});
+  const std::vector<AgentTask> tasks = {{grid.centre({1, 3}), grid.centre({7, 3}), 2},
+                                        {waiterAt, grid.centre({1, 1}), 3}};
+  const FleetPlan plan = preprocess(*world, tasks);
+  ASSERT_EQ(plan.agents[1].traversals.size(), 1u);
+  const Traversal& opening = plan.agents[1].traversals[0];
+  const auto direction = static_cast<std::int8_t>(opening.direction);
+
+  const auto driftWith = [&](const AgentState& mover) {
+    Agent waiter(1, tasks[1].goal, plan.agents[1], behaviourOf(Algorithm::kCorca));
+    Inbox inbox;
+    inbox.states = {&mover};
+    const Decision claim = waiter.decide(*world, 0, SelfState{waiterAt, Vec2::Zero()}, inbox);
+    EXPECT_TRUE(claim.token.has_value());
+    LocalBus bus(9.0, 7.0, world->params.observationRange);
+    bus.publish(CorridorToken{0, opening.corridor, static_cast<std::int8_t>(1 - direction), -1,
+                              TokenStatus::kGranted});
+    bus.publish(*claim.token);
+    bus.advance();
+    inbox.claims = &bus;
+    return waiter.decide(*world, 1, SelfState{waiterAt, Vec2::Zero()}, inbox);
+  };
+
+  AgentState mover;  // granted, two cells before the door, out of pushing reach
+  mover.id = 0;
+  mover.position = Vec2(2.9, 3.5);
+  mover.preferredVelocity = Vec2(1.0, 0.0);
+  mover.waypoint = grid.centre({4, 3});
+  const Decision aside = driftWith(mover);
+  EXPECT_EQ(aside.mode, AgentMode::kDrift);
+  EXPECT_GT(std::abs(aside.preferredVelocity.y()), 0.5);
+  EXPECT_LT(std::abs(aside.preferredVelocity.x()), 1e-9);
+
+  mover.waypoint = grid.centre({2, 1});  // heading elsewhere: no reason to move
+  EXPECT_EQ(driftWith(mover).preferredVelocity, Vec2::Zero());
 }
 
 // A waiting agent pushed off the spot where it began to wait drifts back to it only with nobody on

@@ -1,4 +1,5 @@
-// CheckDependency's claims (corridor_tracker.h): when a claim is dated and when it is re-dated.
+// CheckDependency's claims (corridor_tracker.h): when a claim is dated and when it is re-dated,
+// and when a grant is given up.
 #include "common/policy/corridor_tracker.h"
 
 #include <gtest/gtest.h>
@@ -85,6 +86,47 @@ TEST(CorridorTracker, ClaimBehindTheQueueIsDatedByArrivalAndReDatedWhileItWaits)
   ASSERT_TRUE(third.token);
   EXPECT_EQ(third.token->status, TokenStatus::kGranted);
   EXPECT_EQ(third.token->claimStep, 11 + 30);
+}
+
+TEST(CorridorTracker, AGrantedAgentThatGetsNoNearerGivesTheGrantUpAndClaimsAfresh) {
+  DoorCrossing f;
+  CorridorTracker tracker(0, f.plan);
+  const Vec2 mouth = f.at(3);
+  ASSERT_TRUE(tracker.update(f.world, 0, mouth, false, nullptr, {}).token);
+  const auto granted = tracker.update(f.world, 1, mouth, false, nullptr, {});
+  ASSERT_TRUE(granted.token);
+  ASSERT_EQ(granted.token->status, TokenStatus::kGranted);
+  // Held where it stands (the crowd at the mouth), it keeps the grant for a while...
+  std::int64_t step = 2;
+  for (; step < 100; ++step) {
+    const auto held = tracker.update(f.world, step, mouth, false, nullptr, {});
+    ASSERT_EQ(held.token->status, TokenStatus::kGranted) << step;
+    ASSERT_FALSE(held.wait);
+  }
+  // ...then gives it up, claims again dated now, and waits behind the claims already there.
+  const auto given = tracker.update(f.world, 101, mouth, false, nullptr, {});
+  ASSERT_TRUE(given.token);
+  EXPECT_EQ(given.token->status, TokenStatus::kClaim);
+  EXPECT_EQ(given.token->claimStep, 101);
+  EXPECT_TRUE(given.wait);
+  EXPECT_FALSE(tracker.awaitingEntry());
+}
+
+TEST(CorridorTracker, AGrantedAgentGettingNearerKeepsItsGrant) {
+  DoorCrossing f;
+  CorridorTracker tracker(0, f.plan);
+  // Granted from the back of the room, it works its way to the door slowly, half a metre
+  // at a time, each well within the patience.
+  Vec2 position = f.at(1) + Vec2(-0.4, 0.0);
+  const AgentState queue = f.waitingAt(position + Vec2(0.8, 0.0));
+  ASSERT_TRUE(tracker.update(f.world, 0, position, false, nullptr, {&queue}).token);
+  for (std::int64_t step = 1; step < 400; ++step) {
+    if (step % 80 == 0) position += Vec2(0.6, 0.0);
+    if (f.world.corridors.corridorAt(f.world.grid.cellAt(position)) >= 0) break;
+    const auto out = tracker.update(f.world, step, position, false, nullptr, {&queue});
+    ASSERT_TRUE(out.token);
+    ASSERT_EQ(out.token->status, TokenStatus::kGranted) << step;
+  }
 }
 
 }  // namespace

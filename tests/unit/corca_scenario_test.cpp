@@ -32,6 +32,17 @@ std::shared_ptr<const StaticWorld> corcaWorld(const Grid& grid) {
   return std::make_shared<const StaticWorld>(grid, corcaParams());
 }
 
+// Delivers, next step, `holder`'s token for `opening` from the direction opposite the claimant's,
+// together with the claim the claimant published in `claim`.
+void deliverOpposite(LocalBus& bus, const Traversal& opening, CorridorToken holder,
+                     const Decision& claim) {
+  holder.corridor = opening.corridor;
+  holder.direction = static_cast<std::int8_t>(1 - opening.direction);
+  bus.publish(holder);
+  bus.publish(*claim.token);
+  bus.advance();
+}
+
 // A C-ORCA* agent parked at its goal, cell (3, 3) of an open grid, for the yield tests.
 struct ParkedInTheOpen {
   explicit ParkedInTheOpen(int rows)
@@ -258,7 +269,6 @@ TEST(CorcaScenario, AgentWaitingAtTheFarMouthStepsOffTheLineOfOneComingThrough) 
   const FleetPlan plan = preprocess(*world, tasks);
   ASSERT_EQ(plan.agents[1].traversals.size(), 1u);
   const Traversal& opening = plan.agents[1].traversals[0];
-  const auto direction = static_cast<std::int8_t>(opening.direction);
 
   const auto driftWith = [&](const AgentState& mover) {
     Agent waiter(1, tasks[1].goal, plan.agents[1], behaviourOf(Algorithm::kCorca));
@@ -267,10 +277,7 @@ TEST(CorcaScenario, AgentWaitingAtTheFarMouthStepsOffTheLineOfOneComingThrough) 
     const Decision claim = waiter.decide(*world, 0, SelfState{waiterAt, Vec2::Zero()}, inbox);
     EXPECT_TRUE(claim.token.has_value());
     LocalBus bus(9.0, 7.0, world->params.observationRange);
-    bus.publish(CorridorToken{0, opening.corridor, static_cast<std::int8_t>(1 - direction), -1,
-                              TokenStatus::kGranted});
-    bus.publish(*claim.token);
-    bus.advance();
+    deliverOpposite(bus, opening, CorridorToken{0, -1, 0, -1, TokenStatus::kGranted}, claim);
     inbox.claims = &bus;
     return waiter.decide(*world, 1, SelfState{waiterAt, Vec2::Zero()}, inbox);
   };
@@ -301,7 +308,6 @@ TEST(CorcaScenario, WaitingAgentDriftsBackOnlyWithNobodyOnTheMoveNearby) {
   const FleetPlan plan = preprocess(*world, tasks);
   ASSERT_EQ(plan.agents[1].traversals.size(), 1u);
   const Traversal& opening = plan.agents[1].traversals[0];
-  const auto direction = static_cast<std::int8_t>(opening.direction);
 
   const auto driftAfterPush = [&](const std::vector<const AgentState*>& seen) {
     Agent waiter(1, tasks[1].goal, plan.agents[1], behaviourOf(Algorithm::kCorca));
@@ -311,17 +317,12 @@ TEST(CorcaScenario, WaitingAgentDriftsBackOnlyWithNobodyOnTheMoveNearby) {
     EXPECT_TRUE(claim.token.has_value());
     // An agent of the other side holds the opening: the waiter waits, here first.
     LocalBus bus(9.0, 7.0, world->params.observationRange);
-    bus.publish(CorridorToken{7, opening.corridor, static_cast<std::int8_t>(1 - direction), -1,
-                              TokenStatus::kEntered});
-    bus.publish(*claim.token);
-    bus.advance();
+    const CorridorToken inside{7, -1, 0, -1, TokenStatus::kEntered};
+    deliverOpposite(bus, opening, inside, claim);
     inbox.claims = &bus;
     EXPECT_EQ(waiter.decide(*world, 1, SelfState{origin, Vec2::Zero()}, inbox).mode,
               AgentMode::kDrift);
-    bus.publish(CorridorToken{7, opening.corridor, static_cast<std::int8_t>(1 - direction), -1,
-                              TokenStatus::kEntered});
-    bus.publish(*claim.token);
-    bus.advance();
+    deliverOpposite(bus, opening, inside, claim);
     const Vec2 pushedTo = origin - Vec2(0.6, 0.0);
     return waiter.decide(*world, 2, SelfState{pushedTo, Vec2::Zero()}, inbox);
   };

@@ -19,6 +19,14 @@ bool atCorridorMouth(const StaticWorld& world, const Vec2& point) {
   return false;
 }
 
+// The unit vector across a neighbour's heading (its preferred velocity, not zero) pointing to the
+// side of its line that `position` is on: the way off that line.
+Vec2 sideOfLine(const AgentState& s, const Vec2& position) {
+  const Vec2 unit = s.preferredVelocity / s.preferredVelocity.norm();
+  const Vec2 side(-unit.y(), unit.x());
+  return side.dot(position - s.position) < 0.0 ? Vec2(-side) : side;
+}
+
 }  // namespace
 
 Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour)
@@ -105,9 +113,7 @@ Vec2 Agent::yieldPoint(const StaticWorld& world, const Vec2& position, const Age
   if (absSq(s.preferredVelocity) <= 0.0) return s.position;
   if (corridors.corridorAt(grid.cellAt(s.position)) < 0 && !atCorridorMouth(world, goal_))
     return s.position;
-  const Vec2 unit = s.preferredVelocity.normalized();
-  Vec2 side(-unit.y(), unit.x());
-  if (side.dot(position - s.position) < 0.0) side = -side;
+  const Vec2 side = sideOfLine(s, position);
   const double body = 2.0 * world.params.velocityRadius();
   for (const Vec2& dir : {side, Vec2(-side)}) {
     const Vec2 to = position + body * dir;
@@ -184,9 +190,7 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
     // way along it would drive the agent far from its corridor.
     const Vec2 along = strongest->preferredVelocity;
     const double speed = along.norm();
-    const Vec2 unit = along / speed;
-    Vec2 side(-unit.y(), unit.x());
-    if (side.dot(position - strongest->position) < 0.0) side = -side;
+    const Vec2 side = sideOfLine(*strongest, position);
     const double body = 2.0 * world.params.velocityRadius();
     const auto room = [&](const Vec2& from, const Vec2& dir) {
       return lineOfSight(world.grid, from, from + body * dir, world.params.radius);

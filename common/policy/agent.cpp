@@ -27,6 +27,40 @@ Vec2 sideOfLine(const AgentState& s, const Vec2& position) {
   return side.dot(position - s.position) < 0.0 ? Vec2(-side) : side;
 }
 
+// A neighbour on the move whose way leads through `corridor` (it stands in it, or its waypoint
+// lies in the corridor or next to one of its ends), with `position` ahead on its line within a
+// body's width. The one passing through the corridor an agent waits for must get out at the far
+// mouth, where the agents waiting in the other direction stand; when they only give way once it
+// is within a body of them, its ORCA sees them as a wall across the exit from the other end and
+// it is pressed back into its own queue (Gap, 200 agents).
+bool headsThrough(const StaticWorld& world, const AgentState& s, int corridor,
+                  const Vec2& position) {
+  if (corridor < 0 || s.mode == AgentMode::kParked) return false;
+  const Grid& grid = world.grid;
+  const CorridorMap& map = world.corridors;
+  const auto nearCorridor = [&](const Vec2& p) {
+    const Cell c = grid.cellAt(p);
+    if (map.corridorAt(c) == corridor) return true;
+    for (const CorridorEnd& end : map.corridors()[static_cast<std::size_t>(corridor)].ends)
+      if (end.outside && *end.outside == c) return true;
+    return false;
+  };
+  if (!nearCorridor(s.waypoint) && !nearCorridor(s.position)) return false;
+  const double speedSq = absSq(s.preferredVelocity);
+  if (speedSq <= 0.0) return false;
+  const Vec2 ahead = position - s.position;
+  const double along = ahead.dot(s.preferredVelocity);
+  const double lateralSq = absSq(ahead) - along * along / speedSq;
+  const double body = 2.0 * world.params.velocityRadius();
+  return lateralSq < body * body;
+}
+
+// Room for a body's width from `from` along `dir` (a unit vector), by the true radius.
+bool roomAlong(const StaticWorld& world, const Vec2& from, const Vec2& dir) {
+  const double body = 2.0 * world.params.velocityRadius();
+  return lineOfSight(world.grid, from, from + body * dir, world.params.radius);
+}
+
 }  // namespace
 
 Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour)
@@ -117,39 +151,9 @@ Vec2 Agent::yieldPoint(const StaticWorld& world, const Vec2& position, const Age
   const double body = 2.0 * world.params.velocityRadius();
   for (const Vec2& dir : {side, Vec2(-side)}) {
     const Vec2 to = position + body * dir;
-    if (corridors.corridorAt(grid.cellAt(to)) < 0 &&
-        lineOfSight(grid, position, to, world.params.radius))
-      return to;
+    if (corridors.corridorAt(grid.cellAt(to)) < 0 && roomAlong(world, position, dir)) return to;
   }
   return s.position;
-}
-
-// A neighbour on the move whose way leads through `corridor` (it stands in it, or its waypoint
-// lies in the corridor or next to one of its ends), with `position` ahead on its line within a
-// body's width. The one passing through the corridor an agent waits for must get out at the far
-// mouth, where the agents waiting in the other direction stand; when they only give way once it
-// is within a body of them, its ORCA sees them as a wall across the exit from the other end and
-// it is pressed back into its own queue (Gap, 200 agents).
-bool Agent::headsThrough(const StaticWorld& world, const AgentState& s, int corridor,
-                         const Vec2& position) const {
-  if (corridor < 0 || s.mode == AgentMode::kParked) return false;
-  const Grid& grid = world.grid;
-  const CorridorMap& map = world.corridors;
-  const auto nearCorridor = [&](const Vec2& p) {
-    const Cell c = grid.cellAt(p);
-    if (map.corridorAt(c) == corridor) return true;
-    for (const CorridorEnd& end : map.corridors()[static_cast<std::size_t>(corridor)].ends)
-      if (end.outside && *end.outside == c) return true;
-    return false;
-  };
-  if (!nearCorridor(s.waypoint) && !nearCorridor(s.position)) return false;
-  const double speedSq = absSq(s.preferredVelocity);
-  if (speedSq <= 0.0) return false;
-  const Vec2 ahead = position - s.position;
-  const double along = ahead.dot(s.preferredVelocity);
-  const double lateralSq = absSq(ahead) - along * along / speedSq;
-  const double body = 2.0 * world.params.velocityRadius();
-  return lateralSq < body * body;
 }
 
 // Algorithm 5, drift mode: give way to the neighbourhood, or ease back towards where the wait
@@ -192,16 +196,13 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
     const double speed = along.norm();
     const Vec2 side = sideOfLine(*strongest, position);
     const double body = 2.0 * world.params.velocityRadius();
-    const auto room = [&](const Vec2& from, const Vec2& dir) {
-      return lineOfSight(world.grid, from, from + body * dir, world.params.radius);
-    };
     // Room is first judged where the agent stands, then from its cell's centre: an agent pressed
     // against the wall beside a corridor mouth has no room where it stands, but its cell has; it
     // steps aside towards that spot instead of backing into the mouth it must not enter.
-    if (room(position, side) || room(position, -side)) return speed * side;
+    if (roomAlong(world, position, side) || roomAlong(world, position, -side)) return speed * side;
     const Vec2 centre = world.grid.centre(world.grid.cellAt(position));
     for (const Vec2& dir : {side, Vec2(-side)}) {
-      if (room(centre, dir)) {
+      if (roomAlong(world, centre, dir)) {
         const Vec2 to = centre + body * dir - position;
         return to * (speed / to.norm());
       }

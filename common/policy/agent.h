@@ -90,8 +90,6 @@ class Agent {
   Vec2 towards(const StaticWorld& world, const Vec2& position, const Vec2& target,
                bool stopThere) const;
   Vec2 driftVelocity(const StaticWorld& world, const Vec2& position) const;
-  bool headsThrough(const StaticWorld& world, const AgentState& s, int corridor,
-                    const Vec2& position) const;
   // CheckDependency on the neighbours selected this step.
   CorridorTracker::Outcome trackCorridors(const StaticWorld& world, std::int64_t step,
                                           const SelfState& self, const Inbox& inbox, bool parked);

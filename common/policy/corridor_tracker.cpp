@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace corca {
 
@@ -182,10 +183,8 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
           const Grant verdict = claims ? claims->evaluate(mine, step, batchLimit)
                                        : ClaimDigest().evaluate(mine, step, batchLimit);
           granted_ = verdict == Grant::kGo;
-          if (granted_) {
-            grantBest_ = distanceToEntry(world, position);
-            grantProgressStep_ = step;
-          }
+          // The granted block below takes the agent's distance now as the first to beat.
+          if (granted_) grantBest_ = std::numeric_limits<double>::infinity();
           // Away from the corridor (queueing behind the waiting ones, the temporary expansion)
           // a claim is dated by when the agent could arrive, afresh every step, so the order is
           // that of arrival at the corridor, not at the back of the crowd: there an early

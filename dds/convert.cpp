@@ -49,6 +49,8 @@ idl::CorridorToken toIdl(const CorridorToken& t, std::int64_t sentStep) {
   o.claim_step(t.claimStep);
   o.status(static_cast<std::uint8_t>(t.status));
   o.sent_step(sentStep);
+  o.reach(t.reach);
+  o.stops(t.stops);
   return o;
 }
 
@@ -59,6 +61,8 @@ CorridorToken fromIdl(const idl::CorridorToken& t) {
   o.direction = static_cast<std::int8_t>(t.direction());
   o.claimStep = t.claim_step();
   o.status = static_cast<TokenStatus>(t.status());
+  o.reach = t.reach();
+  o.stops = t.stops();
   return o;
 }
 

@@ -34,6 +34,9 @@ class LocalBus final : public ClaimVerdicts {
   // step however many agents ask (claim_digest.h).
   Grant evaluate(const CorridorToken& mine, std::int64_t step,
                  std::int64_t batchLimitSteps) const override;
+  std::optional<std::int8_t> clearingEnd(const CorridorToken& parked) const override {
+    return corca::clearingEnd(parked, tokensOf(parked.corridor));
+  }
   void deliverFallback(int self, const Vec2& position, FallbackInbox& out) const {
     fallback_.deliver(self, position, out);
   }

@@ -199,10 +199,17 @@ Vec2 Agent::driftVelocity(const StaticWorld& world, const Vec2& position) const 
     // Room is first judged where the agent stands, then from its cell's centre: an agent pressed
     // against the wall beside a corridor mouth has no room where it stands, but its cell has; it
     // steps aside towards that spot instead of backing into the mouth it must not enter.
-    if (roomAlong(world, position, side) || roomAlong(world, position, -side)) return speed * side;
+    // Never into the awaited corridor: its mouth is a wall while the agent waits.
+    const auto aside = [&](const Vec2& from, const Vec2& dir) {
+      return roomAlong(world, from, dir) &&
+             (awaited < 0 ||
+              world.corridors.corridorAt(world.grid.cellAt(from + body * dir)) != awaited);
+    };
+    if (aside(position, side)) return speed * side;
+    if (aside(position, -side)) return -speed * side;
     const Vec2 centre = world.grid.centre(world.grid.cellAt(position));
     for (const Vec2& dir : {side, Vec2(-side)}) {
-      if (roomAlong(world, centre, dir)) {
+      if (aside(centre, dir)) {
         const Vec2 to = centre + body * dir - position;
         return to * (speed / to.norm());
       }
@@ -287,12 +294,15 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
   }
 
   bool wait = false;
+  std::optional<Vec2> clearingTarget;
   walls_.clear();
-  // With every corridor of its plan behind it, the tracker has nothing left to say.
-  if (behaviour_.dependencies && corridors_.corridorOfInterest() >= 0) {
+  // With every corridor of its plan behind it, and its goal in none, the tracker has nothing
+  // left to say.
+  if (behaviour_.dependencies && corridors_.hasWork()) {
     const CorridorTracker::Outcome outcome = trackCorridors(world, step, self, inbox, parked);
     d.token = outcome.token;
     wait = outcome.wait;
+    clearingTarget = outcome.target;
     if (outcome.mouth) walls_.assign(1, *outcome.mouth);
     if (wait && d.token) {
       d.waitingCorridor = d.token->corridor;
@@ -305,6 +315,12 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
     if (!driftOrigin_) driftOrigin_ = self.position;
     d.mode = AgentMode::kDrift;
     d.preferredVelocity = driftVelocity(world, self.position);
+  } else if (clearingTarget) {
+    // Out of its goal's corridor for a claim it is in the way of; it comes back by a claim.
+    driftOrigin_.reset();
+    d.waypoint = *clearingTarget;
+    d.preferredVelocity = towards(world, self.position, d.waypoint, false);
+    d.mode = AgentMode::kOrca;
   } else {
     driftOrigin_.reset();
     const std::optional<Vec2> yieldTo =

@@ -19,6 +19,7 @@ CorridorTracker::CorridorTracker(std::int32_t agent, const AgentPlan& plan)
             ? std::optional<Cell>(plan.guidance[static_cast<std::size_t>(t.lastPathIndex + 1)])
             : std::nullopt);
   }
+  kinds_.assign(traversals_.size(), Kind::kPlan);
   // Agents that start inside a corridor hold it from the start, ahead of every claim.
   if (!traversals_.empty() && !traversals_.front().entersFromOutside) {
     phase_ = Phase::kInside;
@@ -52,6 +53,29 @@ void CorridorTracker::resumeAt(const StaticWorld& world, const Vec2& position) {
   }
 }
 
+void CorridorTracker::prepare(const StaticWorld& world) {
+  prepared_ = true;
+  const CorridorMap& map = world.corridors;
+  for (const Traversal& t : traversals_) {
+    // Counted from the end it enters by; the way back out of a U-turn, and a traversal that
+    // starts inside, are taken to cover the whole corridor.
+    std::int32_t reach = -1;
+    const Corridor& corridor = map.corridors()[static_cast<std::size_t>(t.corridor)];
+    const auto first = static_cast<std::size_t>(t.firstPathIndex);
+    if (t.entersFromOutside && first > 0 &&
+        corridor.ends[t.direction].outside == guidance_[first - 1]) {
+      for (auto j = first; j <= static_cast<std::size_t>(t.lastPathIndex); ++j) {
+        const std::int32_t index = map.indexInCorridor(guidance_[j]);
+        if (reach < 0 || (t.direction == 0 ? index > reach : index < reach)) reach = index;
+      }
+    }
+    reach_.push_back(reach);
+  }
+  if (guidance_.empty()) return;
+  goalCorridor_ = map.corridorAt(guidance_.back());
+  goalIndex_ = map.indexInCorridor(guidance_.back());
+}
+
 int CorridorTracker::corridorOfInterest() const {
   return next_ < traversals_.size() ? traversals_[next_].corridor : -1;
 }
@@ -66,8 +90,9 @@ std::vector<int> CorridorTracker::corridorsUsed() const {
 
 CorridorToken CorridorTracker::token(TokenStatus status) const {
   const Traversal& t = traversals_[next_];
-  return CorridorToken{agent_, t.corridor, static_cast<std::int8_t>(t.direction), claimStep_,
-                       status};
+  return CorridorToken{
+      agent_,        t.corridor,        static_cast<std::int8_t>(t.direction), claimStep_, status,
+      reach_[next_], !t.leavesToOutside};
 }
 
 void CorridorTracker::trackProgress(Cell cell) {
@@ -141,18 +166,132 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
                                                  const Vec2& position, bool parkedAtGoal,
                                                  const ClaimVerdicts* claims,
                                                  const std::vector<const AgentState*>& neighbours) {
-  if (next_ >= traversals_.size()) return {};
+  if (!prepared_) prepare(world);
   // Parked at its goal, the end of its route, an agent travels through no corridor any more:
   // one it still had to claim was passed on the way unnoticed (swept through). Holding it, or a
-  // grant for it, would lock others out for good.
-  if (parkedAtGoal) {
+  // grant for it, would lock others out for good. Clearing out of the goal's corridor starts
+  // from the goal itself and goes on.
+  if (parkedAtGoal && !(next_ < traversals_.size() && kinds_[next_] == Kind::kClearing)) {
     next_ = traversals_.size();
     phase_ = Phase::kIdle;
     granted_ = false;
-    return {};
   }
   const Cell cell = world.grid.cellAt(position);
   trackProgress(cell);
+  // Finishing one traversal may start the next, or the goal's corridor's manoeuvres, in the
+  // same step; each round either returns or has started one.
+  for (int round = 0; round < 3; ++round) {
+    if (next_ >= traversals_.size())
+      if (auto held = holdGoalCorridor(world, step, position, cell, claims, neighbours))
+        return *held;
+    if (auto outcome = advance(world, step, position, cell, claims, neighbours)) return *outcome;
+  }
+  return {};
+}
+
+void CorridorTracker::addManoeuvre(Kind kind, int direction, Cell entry,
+                                   std::optional<Cell> entrySide, std::optional<Cell> exitSide,
+                                   std::int32_t reach) {
+  // The previous manoeuvre is done (next_ is at the end): reuse its slot.
+  if (!kinds_.empty() && kinds_.back() != Kind::kPlan) {
+    traversals_.pop_back();
+    entryCells_.pop_back();
+    entrySides_.pop_back();
+    exitSides_.pop_back();
+    reach_.pop_back();
+    kinds_.pop_back();
+  }
+  Traversal t;
+  t.corridor = goalCorridor_;
+  t.direction = direction;
+  // Never "passed" on the guidance path (update() skips traversals the agent is beyond).
+  t.firstPathIndex = t.lastPathIndex = std::numeric_limits<int>::max();
+  t.entersFromOutside = entrySide.has_value();
+  t.leavesToOutside = exitSide.has_value();
+  traversals_.push_back(t);
+  entryCells_.push_back(entry);
+  entrySides_.push_back(entrySide);
+  exitSides_.push_back(exitSide);
+  reach_.push_back(reach);
+  kinds_.push_back(kind);
+  next_ = traversals_.size() - 1;
+  granted_ = false;
+}
+
+std::optional<CorridorTracker::Outcome> CorridorTracker::holdGoalCorridor(
+    const StaticWorld& world, std::int64_t step, const Vec2& position, Cell cell,
+    const ClaimVerdicts* claims, const std::vector<const AgentState*>& neighbours) {
+  if (goalCorridor_ < 0) return Outcome{};
+  const Corridor& corridor = world.corridors.corridors()[static_cast<std::size_t>(goalCorridor_)];
+  if (world.corridors.corridorAt(cell) != goalCorridor_) {
+    if (!holding_) return Outcome{};
+    // Out of it (cleared out, or pushed): back in through the nearer end, claimed like any entry.
+    int end = -1;
+    double bestSq = 0.0;
+    for (int e = 0; e < 2; ++e) {
+      if (!corridor.ends[e].outside) continue;
+      const double d = absSq(world.grid.centre(*corridor.ends[e].outside) - position);
+      if (end < 0 || d < bestSq) {
+        end = e;
+        bestSq = d;
+      }
+    }
+    holding_ = false;
+    if (end < 0) return Outcome{};
+    addManoeuvre(Kind::kReentry, end, corridor.ends[end].inside, corridor.ends[end].outside,
+                 std::nullopt, goalIndex_);
+    // Claiming at once, it would be ahead of the claimant it cleared out for whenever that one
+    // had stepped back to let it out (its claim is re-dated by its distance): both would go
+    // round for ever (warehouse: neighbouring goals in one aisle).
+    phase_ = Phase::kDeferring;
+    deferSince_ = step;
+    return std::nullopt;
+  }
+  holding_ = true;
+  const CorridorToken parked = parkedToken();
+  std::optional<int> end;
+  if (claims)
+    if (const auto claimant = claims->clearingEnd(parked)) end = *claimant;
+  if (!end) end = endBeyondMe(world, position, neighbours);
+  if (!end || !corridor.ends[*end].outside) return Outcome{parked, false, {}, {}};
+  // In the way of a claim: out through the claimant's end, moving towards it (the opposite
+  // direction), with a claim dated -1 like any agent already inside; it waits until the
+  // corridor is free of the claimant's direction, which keeps the corridor one-way.
+  addManoeuvre(Kind::kClearing, 1 - *end, cell, std::nullopt, corridor.ends[*end].outside, -1);
+  phase_ = Phase::kClaiming;
+  claimStep_ = -1;
+  return std::nullopt;
+}
+
+std::optional<int> CorridorTracker::endBeyondMe(
+    const StaticWorld& world, const Vec2& position,
+    const std::vector<const AgentState*>& neighbours) const {
+  const CorridorMap& map = world.corridors;
+  const std::int32_t mine = map.indexInCorridor(world.grid.cellAt(position));
+  for (const AgentState* n : neighbours) {
+    if (n->mode == AgentMode::kParked || n->mode == AgentMode::kDrift) continue;
+    const Cell at = world.grid.cellAt(n->position);
+    if (map.corridorAt(at) != goalCorridor_) continue;
+    const std::int32_t theirs = map.indexInCorridor(at);
+    const Vec2 toMe = position - n->position;
+    if (theirs == mine || (n->waypoint - n->position).dot(toMe) <= absSq(toMe)) continue;
+    return theirs < mine ? 1 : 0;
+  }
+  return std::nullopt;
+}
+
+bool CorridorTracker::anyoneInside(const StaticWorld& world,
+                                   const std::vector<const AgentState*>& neighbours) const {
+  for (const AgentState* n : neighbours)
+    if (n->mode != AgentMode::kParked &&
+        world.corridors.corridorAt(world.grid.cellAt(n->position)) == goalCorridor_)
+      return true;
+  return false;
+}
+
+std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
+    const StaticWorld& world, std::int64_t step, const Vec2& position, Cell cell,
+    const ClaimVerdicts* claims, const std::vector<const AgentState*>& neighbours) {
   // One step may finish a traversal and start claiming the next: loop until settled.
   while (next_ < traversals_.size()) {
     const Traversal& t = traversals_[next_];
@@ -164,14 +303,26 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
       continue;
     }
     switch (phase_) {
+      case Phase::kDeferring: {
+        // For at most the batch limit, so that a stream of claims cannot keep it out for good.
+        const auto limit =
+            static_cast<std::int64_t>(world.params.corridorBatchLimit / world.params.dt);
+        const bool inTheWay =
+            (claims && claims->clearingEnd(parkedToken())) || anyoneInside(world, neighbours);
+        if (inTheWay && step - deferSince_ < limit)
+          return Outcome{std::nullopt, true, mouth(world.grid), {}};
+        phase_ = Phase::kIdle;
+        continue;
+      }
       case Phase::kIdle:
-        if (!inside && !approaching(world, position, neighbours)) return {};
+        if (!inside && !approaching(world, position, neighbours)) return Outcome{};
         phase_ = Phase::kClaiming;
         claimStep_ = step + stepsToArrive(world, position);
         // Nobody has seen the claim yet: keep going; the verdict comes with next step's tokens.
-        return {token(TokenStatus::kClaim), false, {}};
+        return Outcome{token(TokenStatus::kClaim), false, {}, {}};
       case Phase::kClaiming:
-        if (inside) {
+        // Clearing out starts inside and still waits for its grant.
+        if (inside && kinds_[next_] != Kind::kClearing) {
           phase_ = Phase::kInside;
           continue;
         }
@@ -194,6 +345,11 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
             if (const std::int64_t away = stepsToArrive(world, position); away > 0)
               claimStep_ = step + away;
         }
+        if (kinds_[next_] == Kind::kClearing) {
+          if (!granted_) return Outcome{token(TokenStatus::kClaim), false, {}, {}};
+          phase_ = Phase::kInside;
+          continue;
+        }
         // A grant is kept until the agent is through, as long as it gets nearer: the others of
         // its direction hold back for it. One that cannot get to the corridor, pressed back by
         // the crowd that gathered at the mouth after its grant, gives the grant up and claims
@@ -206,13 +362,17 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
             grantProgressStep_ = step;
           }
           if (step - grantProgressStep_ < kGrantPatienceSteps)
-            return {token(TokenStatus::kGranted), false, {}};
+            return Outcome{token(TokenStatus::kGranted), false, {}, {}};
           granted_ = false;
           claimStep_ = step + stepsToArrive(world, position);
         }
-        return {token(TokenStatus::kClaim), true, mouth(world.grid)};
+        return Outcome{token(TokenStatus::kClaim), true, mouth(world.grid), {}};
       case Phase::kInside:
-        if (inside) return {token(TokenStatus::kEntered), false, {}};
+        if (inside) {
+          std::optional<Vec2> out;
+          if (kinds_[next_] == Kind::kClearing) out = world.grid.centre(*exitSides_[next_]);
+          return Outcome{token(TokenStatus::kEntered), false, {}, out};
+        }
         // Pushed back out through the side it entered from: still waiting to pass.
         if (entrySides_[next_] && cell == *entrySides_[next_] &&
             exitSides_[next_] != entrySides_[next_]) {
@@ -223,7 +383,7 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
         continue;
     }
   }
-  return {};
+  return std::nullopt;
 }
 
 }  // namespace corca

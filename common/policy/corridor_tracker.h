@@ -1,7 +1,9 @@
 // CheckDependency, the paper's Algorithm 4: follows an agent through the corridor traversals of
 // its plan, claims each corridor with tokens when approaching it, and says when the agent must
 // wait (drift) because an opposite-direction agent holds the corridor or an earlier agent of its
-// own direction is still entering it. The token rules themselves are in protocol/corridor_token.h.
+// own direction is still entering it. Parked at a goal inside a corridor, it publishes a parked
+// token and clears out for claims that must pass it. The token rules themselves are in
+// protocol/corridor_token.h.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +27,7 @@ class CorridorTracker {
     std::optional<CorridorToken> token;    // to publish this step
     bool wait = false;                     // hold back from the corridor (drift mode)
     std::optional<ObstacleSegment> mouth;  // while waiting: the corridor's mouth, as a wall
+    std::optional<Vec2> target;            // clearing out of its goal's corridor: head here
   };
 
   // `claims`: verdicts on the tokens delivered this step for corridorToHear() (null: none);
@@ -40,9 +43,18 @@ class CorridorTracker {
 
   // The corridor this agent deals with next (-1: none left).
   int corridorOfInterest() const;
+  // Whether update() may still have something to say: a corridor of its plan ahead, or its goal
+  // inside one (which it holds once parked there, see holdsGoalCorridor()).
+  bool hasWork() const { return next_ < traversals_.size() || !prepared_ || goalCorridor_ >= 0; }
   // The corridor whose tokens to deliver next step (-1: none). An agent that has not started
   // claiming never reads tokens, and most agents most of the time are in that phase.
-  int corridorToHear() const { return phase_ == Phase::kIdle ? -1 : corridorOfInterest(); }
+  int corridorToHear() const {
+    if (next_ >= traversals_.size()) return holding_ ? goalCorridor_ : -1;
+    return phase_ == Phase::kIdle ? -1 : corridorOfInterest();
+  }
+  // Parked in the corridor its goal is in, or clearing out of it for a claim it is in the way of
+  // (docs/corridor-tokens.md, "Goals inside corridors").
+  bool holdsGoalCorridor() const { return holding_; }
   // Granted a corridor it has not entered yet: the agent every waiting one holds back for.
   bool awaitingEntry() const { return phase_ == Phase::kClaiming && granted_; }
   // Every corridor this agent may ever claim, for subscriptions.
@@ -52,7 +64,38 @@ class CorridorTracker {
   }
 
  private:
-  enum class Phase { kIdle, kClaiming, kInside };
+  // kDeferring: back out of its goal's corridor after clearing it, holding back without a claim
+  // while the claim it cleared the way for (or any other in the way of its goal) is outside.
+  enum class Phase { kIdle, kDeferring, kClaiming, kInside };
+  // Traversals of the plan, and the two an agent whose goal is inside a corridor adds when it
+  // must let a claim past: out through the claimant's end, then back in to its goal.
+  enum class Kind { kPlan, kClearing, kReentry };
+
+  // What needs the map: how deep each traversal goes, and the goal's corridor and cell.
+  void prepare(const StaticWorld& world);
+  // Parked in (or pushed out of) the corridor its goal is in, with no traversal left: the parked
+  // token, or nullopt once a clearing or re-entry traversal was started for update() to run.
+  std::optional<Outcome> holdGoalCorridor(const StaticWorld& world, std::int64_t step,
+                                          const Vec2& position, Cell cell,
+                                          const ClaimVerdicts* claims,
+                                          const std::vector<const AgentState*>& neighbours);
+  // Parked in its goal's corridor: the end to clear out through for a neighbour inside it, on
+  // the move, whose waypoint lies beyond this agent (one swept in without a token, which no
+  // claim announces); nullopt when there is none.
+  std::optional<int> endBeyondMe(const StaticWorld& world, const Vec2& position,
+                                 const std::vector<const AgentState*>& neighbours) const;
+  // Someone on the move inside its goal's corridor: not the time to claim the way back in.
+  bool anyoneInside(const StaticWorld& world,
+                    const std::vector<const AgentState*>& neighbours) const;
+  CorridorToken parkedToken() const {
+    return CorridorToken{agent_, goalCorridor_, 0, 0, TokenStatus::kParked, goalIndex_, true};
+  }
+  void addManoeuvre(Kind kind, int direction, Cell entry, std::optional<Cell> entrySide,
+                    std::optional<Cell> exitSide, std::int32_t reach);
+  // The main state machine over traversals_[next_ ...]; nullopt once none is left.
+  std::optional<Outcome> advance(const StaticWorld& world, std::int64_t step, const Vec2& position,
+                                 Cell cell, const ClaimVerdicts* claims,
+                                 const std::vector<const AgentState*>& neighbours);
 
   bool approaching(const StaticWorld& world, const Vec2& position,
                    const std::vector<const AgentState*>& neighbours) const;
@@ -71,6 +114,8 @@ class CorridorTracker {
   std::vector<Cell> entryCells_;                 // first corridor cell of each traversal
   std::vector<std::optional<Cell>> entrySides_;  // outside cell it enters through
   std::vector<std::optional<Cell>> exitSides_;   // outside cell it leaves to
+  std::vector<std::int32_t> reach_;              // per traversal, CorridorToken::reach
+  std::vector<Kind> kinds_;
   std::vector<Cell> guidance_;
   std::size_t progress_ = 0;  // furthest guidance cell the agent has stood on, in a short window
   Cell progressCell_{-1, -1};
@@ -84,6 +129,11 @@ class CorridorTracker {
   static constexpr std::int64_t kGrantPatienceSteps = 100;
   double grantBest_ = 0.0;
   std::int64_t grantProgressStep_ = 0;
+  bool prepared_ = false;
+  int goalCorridor_ = -1;  // the corridor the goal is in, -1: none
+  std::int32_t goalIndex_ = -1;
+  bool holding_ = false;  // reached its goal's corridor with its plan done (holdsGoalCorridor)
+  std::int64_t deferSince_ = 0;
 };
 
 }  // namespace corca

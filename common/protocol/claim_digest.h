@@ -20,6 +20,8 @@ class ClaimVerdicts {
   virtual ~ClaimVerdicts() = default;
   virtual Grant evaluate(const CorridorToken& mine, std::int64_t step,
                          std::int64_t batchLimitSteps) const = 0;
+  // For an agent parked inside the corridor: clearingEnd (corridor_token.h) on the same tokens.
+  virtual std::optional<std::int8_t> clearingEnd(const CorridorToken& parked) const = 0;
 };
 
 class ClaimDigest {
@@ -46,13 +48,30 @@ class ClaimDigest {
     void add(const CorridorToken& t);
     const CorridorToken* notFrom(std::int32_t agent) const;
   };
+  // The lowest value and the lowest of another agent: the lowest that is not a given agent's own
+  // is one of the two.
+  struct Lowest {
+    struct Entry {
+      std::int32_t value;
+      std::int32_t agent;
+    };
+    std::optional<Entry> first;
+    std::optional<Entry> second;
+    void add(std::int32_t value, std::int32_t agent);
+    std::optional<std::int32_t> notFrom(std::int32_t agent) const;
+  };
   struct Direction {
     Senders holding;  // granted or inside
     Senders inside;   // entered
     Senders granted;  // granted, not yet inside
     Earliest claims;  // still claiming
+    // Granted or inside and stopping inside: the shallowest stop, seen from this direction's
+    // entry end (the lowest index for direction 0, the highest, negated, for direction 1).
+    Lowest shallowestStop;
   };
   Direction directions_[2];
+  Lowest lowestParked;   // parked cells
+  Lowest highestParked;  // parked cells, negated
 };
 
 }  // namespace corca

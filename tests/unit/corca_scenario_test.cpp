@@ -342,5 +342,16 @@ TEST(CorcaScenario, WaitingAgentDriftsBackOnlyWithNobodyOnTheMoveNearby) {
   EXPECT_EQ(beside.preferredVelocity, Vec2::Zero());
 }
 
+// Neighbouring goals in one corridor, reached in the wrong order: the agent bound for the nearer
+// goal gets there first, and the other must pass it. Parked in the corridor, the first clears out
+// for the second's claim and comes back after it (warehouse, scenario 5: the two swapped places
+// back and forth for the whole run).
+TEST(CorcaScenario, NeighbouringGoalsInACorridorReachedInTheWrongOrderAreBothReached) {
+  const Grid grid = test::twoRooms();
+  const std::vector<AgentTask> tasks = {{grid.centre({14, 3}), grid.centre({11, 3}), 2},
+                                        {grid.centre({17, 1}), grid.centre({9, 3}), 3}};
+  EXPECT_EQ(runToEnd(grid, Algorithm::kCorca, tasks), StopReason::kSolved);
+}
+
 }  // namespace
 }  // namespace corca

@@ -151,15 +151,80 @@ TEST(CorridorToken, RandomRacesNeverPutOppositeDirectionsInsideTogether) {
 namespace corca {
 namespace {
 
+// A corridor of ten cells, 0 to 9, with an agent parked at cell 5.
+CorridorToken parkedAt(int agent, std::int32_t cell) {
+  CorridorToken t = claim(agent, 0, 0, TokenStatus::kParked);
+  t.reach = cell;
+  t.stops = true;
+  return t;
+}
+
+CorridorToken reaching(CorridorToken t, std::int32_t reach, bool stops) {
+  t.reach = reach;
+  t.stops = stops;
+  return t;
+}
+
+TEST(CorridorToken, AParkedAgentHoldsBackOnlyTheClaimsThatMustPassItsCell) {
+  const CorridorToken parked = parkedAt(1, 5);
+  // Through from either end, or stopping beyond it: in the way.
+  for (const CorridorToken& mine :
+       {reaching(claim(2, 0, 3), 9, false), reaching(claim(2, 1, 3), 0, false),
+        reaching(claim(2, 0, 3), 7, true), reaching(claim(2, 1, 3), -1, false)}) {
+    EXPECT_EQ(evaluateClaim(mine, {parked, mine}, 6, 100), Grant::kWaitParked);
+    EXPECT_EQ(ClaimDigest(std::vector<CorridorToken>{parked, mine}, 0).evaluate(mine, 6, 100),
+              Grant::kWaitParked);
+  }
+  // Stopping short of it, from either end: free to go.
+  for (const CorridorToken& mine :
+       {reaching(claim(2, 0, 3), 3, true), reaching(claim(2, 1, 3), 8, true)}) {
+    EXPECT_EQ(evaluateClaim(mine, {parked, mine}, 6, 100), Grant::kGo);
+  }
+  // Parked agents hold nothing: an opposite claim is not held back by one that does not cover it.
+  EXPECT_EQ(evaluateClaim(reaching(claim(2, 1, 3), 8, true), {parkedAt(1, 5)}, 6, 100), Grant::kGo);
+}
+
+TEST(CorridorToken, AClaimWaitsWhileOneOfItsDirectionStopsInsideShortOfIt) {
+  const CorridorToken stopping = reaching(claim(1, 0, 2, TokenStatus::kEntered), 4, true);
+  EXPECT_EQ(evaluateClaim(reaching(claim(2, 0, 5), 9, false), {stopping}, 6, 100),
+            Grant::kWaitEntering);
+  EXPECT_EQ(evaluateClaim(reaching(claim(2, 0, 5), 6, true), {stopping}, 6, 100),
+            Grant::kWaitEntering);
+  // Stopping before it, it may follow it in.
+  EXPECT_EQ(evaluateClaim(reaching(claim(2, 0, 5), 2, true), {stopping}, 6, 100), Grant::kGo);
+  // One passing through holds nobody back.
+  EXPECT_EQ(evaluateClaim(reaching(claim(2, 0, 5), 9, false),
+                          {reaching(claim(1, 0, 2, TokenStatus::kEntered), 9, false)}, 6, 100),
+            Grant::kGo);
+}
+
+TEST(CorridorToken, AParkedAgentClearsTowardsTheEarliestClaimThatMustPassIt) {
+  const CorridorToken parked = parkedAt(1, 5);
+  const CorridorToken fromEnd1 = reaching(claim(3, 1, 4), 0, false);
+  const CorridorToken fromEnd0 = reaching(claim(4, 0, 7), 9, false);
+  const CorridorToken shortOfIt = reaching(claim(5, 0, 1), 2, true);
+  EXPECT_EQ(clearingEnd(parked, std::vector<CorridorToken>{fromEnd0, fromEnd1, shortOfIt}),
+            std::optional<std::int8_t>(1));
+  EXPECT_EQ(clearingEnd(parked, std::vector<CorridorToken>{fromEnd0, shortOfIt}),
+            std::optional<std::int8_t>(0));
+  // Nobody outside in its way: claims short of it, agents inside, claims from inside.
+  CorridorToken inside = fromEnd0;
+  inside.status = TokenStatus::kEntered;
+  CorridorToken startedInside = fromEnd1;
+  startedInside.claimStep = -1;
+  EXPECT_FALSE(clearingEnd(parked, std::vector<CorridorToken>{shortOfIt, inside, startedInside}));
+}
+
 // The digest that answers claims in constant time must agree with evaluateClaim, the rule as
 // written, on every claim: random token sets with every status, both directions, own stale
-// copies, other corridors and claim steps that tie.
+// copies, other corridors, claim steps that tie, and every reach, stopping or not.
 TEST(ClaimDigest, AgreesWithTheRuleOnRandomTokenSets) {
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> agents(0, 9);
   std::uniform_int_distribution<int> bit(0, 1);
-  std::uniform_int_distribution<int> status(0, 2);
+  std::uniform_int_distribution<int> status(0, 3);
   std::uniform_int_distribution<int> claimStep(-1, 6);
+  std::uniform_int_distribution<int> reach(-1, 6);
   std::uniform_int_distribution<int> count(0, 12);
   int compared = 0;
   for (int round = 0; round < 3000; ++round) {
@@ -168,13 +233,17 @@ TEST(ClaimDigest, AgreesWithTheRuleOnRandomTokenSets) {
       CorridorToken t =
           claim(agents(rng), bit(rng), claimStep(rng), static_cast<TokenStatus>(status(rng)));
       if (bit(rng) == 0 && bit(rng) == 0) t.corridor = 1;
+      t.reach = reach(rng);
+      t.stops = t.reach >= 0 && bit(rng) == 0;
       seen.push_back(t);
     }
     const ClaimDigest digest(seen, 0);
     const std::int64_t step = 8 + bit(rng) * 20;
     for (int agent = 0; agent < 10; ++agent) {
       for (int direction = 0; direction < 2; ++direction) {
-        const CorridorToken mine = claim(agent, direction, claimStep(rng));
+        CorridorToken mine = claim(agent, direction, claimStep(rng));
+        mine.reach = reach(rng);
+        mine.stops = mine.reach >= 0 && bit(rng) == 0;
         ASSERT_EQ(digest.evaluate(mine, step, 10), evaluateClaim(mine, seen, step, 10))
             << "round " << round << " agent " << agent << " direction " << direction;
         ++compared;

@@ -1,5 +1,5 @@
 // CheckDependency's claims (corridor_tracker.h): when a claim is dated and when it is re-dated,
-// and when a grant is given up.
+// when a grant is given up, and how an agent parked inside a corridor lets a claim past.
 #include "common/policy/corridor_tracker.h"
 
 #include <gtest/gtest.h>
@@ -39,10 +39,15 @@ struct DoorCrossing {
 
 // The verdicts a bus would hand over: the rule applied to the tokens delivered this step.
 struct DigestVerdicts : ClaimVerdicts {
-  DigestVerdicts(const std::vector<CorridorToken>& seen, int corridor) : digest(seen, corridor) {}
+  DigestVerdicts(const std::vector<CorridorToken>& seen, int corridor)
+      : tokens(seen), digest(seen, corridor) {}
   Grant evaluate(const CorridorToken& mine, std::int64_t step, std::int64_t limit) const override {
     return digest.evaluate(mine, step, limit);
   }
+  std::optional<std::int8_t> clearingEnd(const CorridorToken& parked) const override {
+    return corca::clearingEnd(parked, tokens);
+  }
+  std::vector<CorridorToken> tokens;
   ClaimDigest digest;
 };
 
@@ -127,6 +132,78 @@ TEST(CorridorTracker, AGrantedAgentGettingNearerKeepsItsGrant) {
     ASSERT_TRUE(out.token);
     ASSERT_EQ(out.token->status, TokenStatus::kGranted) << step;
   }
+}
+
+// An agent whose goal is the door itself, come from the left room.
+AgentPlan plannedIntoTheDoor(const StaticWorld& world) {
+  AgentPlan plan;
+  for (int x = 1; x <= 4; ++x) plan.guidance.push_back(Cell{x, 3});
+  plan.traversals = corridorTraversals(world.corridors, plan.guidance);
+  return plan;
+}
+
+TEST(CorridorTracker, ParkedInTheDoorItClearsOutForAClaimAndComesBackAfterIt) {
+  DoorCrossing f;
+  CorridorTracker tracker(0, plannedIntoTheDoor(f.world));
+  // Parked, it announces its cell and listens to the door's tokens.
+  const auto parked = tracker.update(f.world, 10, f.at(4), true, nullptr, {});
+  ASSERT_TRUE(parked.token);
+  EXPECT_EQ(parked.token->status, TokenStatus::kParked);
+  EXPECT_EQ(parked.token->corridor, f.door());
+  EXPECT_EQ(parked.token->reach, 0);
+  EXPECT_TRUE(tracker.holdsGoalCorridor());
+  EXPECT_EQ(tracker.corridorToHear(), f.door());
+  // A claim from the right room must pass its cell: it clears out into the right room, ahead of
+  // that claim (dated -1, it is inside), moving the opposite way.
+  const CorridorToken fromTheRight = f.token(1, 1, 8);
+  const DigestVerdicts claimed({fromTheRight, *parked.token}, f.door());
+  const auto clearing = tracker.update(f.world, 11, f.at(4), true, &claimed, {});
+  ASSERT_TRUE(clearing.token);
+  EXPECT_EQ(clearing.token->status, TokenStatus::kEntered);
+  EXPECT_EQ(clearing.token->direction, 0);
+  EXPECT_EQ(clearing.token->claimStep, -1);
+  ASSERT_TRUE(clearing.target);
+  EXPECT_EQ(f.world.grid.cellAt(*clearing.target), (Cell{5, 3}));
+  // Out, it holds back without a claim while the claimant is still outside...
+  const auto deferring = tracker.update(f.world, 12, f.at(5), false, &claimed, {});
+  EXPECT_FALSE(deferring.token);
+  EXPECT_TRUE(deferring.wait);
+  // ...and claims its way back in once the claimant is inside, from the side it left by.
+  const DigestVerdicts entered({f.token(1, 1, 8, TokenStatus::kEntered)}, f.door());
+  const auto back = tracker.update(f.world, 13, f.at(5), false, &entered, {});
+  ASSERT_TRUE(back.token);
+  EXPECT_EQ(back.token->status, TokenStatus::kClaim);
+  EXPECT_EQ(back.token->direction, 1);
+  EXPECT_EQ(back.token->claimStep, 13);
+  EXPECT_TRUE(back.token->stops);
+  EXPECT_EQ(back.token->reach, 0);
+}
+
+TEST(CorridorTracker, ParkedInTheDoorItStaysForAClaimThatDoesNotPassIt) {
+  // A corridor three cells long; parked in its middle cell, a claim from the left that stops
+  // in the first cell is no reason to move.
+  const StaticWorld world(test::gridFromRows({
+                              "@@@@@@@@@@@",
+                              "@...@@@...@",
+                              "@.........@",
+                              "@...@@@...@",
+                              "@@@@@@@@@@@",
+                          }),
+                          Params{});
+  AgentPlan plan;
+  for (int x = 9; x >= 5; --x) plan.guidance.push_back(Cell{x, 2});
+  plan.traversals = corridorTraversals(world.corridors, plan.guidance);
+  CorridorTracker tracker(0, plan);
+  const int corridor = world.corridors.corridorAt(Cell{5, 2});
+  const auto parked = tracker.update(world, 10, world.grid.centre(Cell{5, 2}), true, nullptr, {});
+  ASSERT_TRUE(parked.token);
+  ASSERT_EQ(parked.token->status, TokenStatus::kParked);
+  CorridorToken shortOfIt{1, corridor, 0, 8, TokenStatus::kClaim, 0, true};
+  const DigestVerdicts claimed({shortOfIt, *parked.token}, corridor);
+  const auto still = tracker.update(world, 11, world.grid.centre(Cell{5, 2}), true, &claimed, {});
+  ASSERT_TRUE(still.token);
+  EXPECT_EQ(still.token->status, TokenStatus::kParked);
+  EXPECT_FALSE(still.target);
 }
 
 }  // namespace

@@ -54,8 +54,8 @@ Command addInspectCommand(CLI::App& parent) {
     for (int i = 0; i < header.agents(); ++i) {
       const auto k = static_cast<std::size_t>(i);
       const bool hasToken = state.tokenCorridor[k] >= 0;
-      static const char* const kStatus[] = {"-", "claim", "inside", "granted"};
-      const int status = hasToken ? std::clamp(state.tokenStatus[k], 0, 3) : 0;
+      static const char* const kStatus[] = {"-", "claim", "inside", "granted", "parked"};
+      const int status = hasToken ? std::clamp(state.tokenStatus[k], 0, 4) : 0;
       std::printf("%5d %9.3f %9.3f %7s %9.3f %9.3f %8d %7s %4d %10lld", i, shown.positions(2 * i),
                   shown.positions(2 * i + 1), modeName(shown.modes()[k]), state.waypoints[2 * k],
                   state.waypoints[2 * k + 1], state.tokenCorridor[k], kStatus[status],

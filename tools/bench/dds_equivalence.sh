@@ -36,5 +36,8 @@ for algo in orca corca lns-orca corca-nodrift; do
 done
 compare data/maps/room-32-32-4.map data/scens/room-32-32-4-random-2.scen 10 corca 2
 compare data/maps/warehouse-20-40-10-2-1.map data/scens/warehouse-20-40-10-2-1-random-2.scen 30 corca 5
+# Neighbouring goals in one aisle reached in the wrong order: parked tokens, clearing out and
+# the way back in (docs/corridor-tokens.md, "Goals inside corridors").
+compare data/maps/warehouse-20-40-10-2-1.map data/scens/warehouse-20-40-10-2-1-random-5.scen 20 corca 4
 compare data/maps/random-64-64-10.map data/scens/random-64-64-10-random-3.scen 30 orca-mapf 6
 compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 20 corca-mapf 5

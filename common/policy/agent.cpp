@@ -114,8 +114,14 @@ Vec2 Agent::towards(const StaticWorld& world, const Vec2& position, const Vec2& 
 // otherwise pins an agent in a pocket where ORCA's best velocity is zero.
 std::optional<Vec2> Agent::yieldTarget(const StaticWorld& world, const Vec2& position) const {
   if (!waypoints_.onFinalLeg()) return std::nullopt;
-  const double tolSq = world.params.goalTolerance * world.params.goalTolerance;
-  if (absSq(goal_ - position) >= tolSq) return std::nullopt;
+  // At a corridor's mouth the way in goes through the goal: pushed a little off it, the agent
+  // still stands in the way, and heading back onto it presses it against the agent coming through
+  // (Gap, 200 agents: the two stood so, pressed together, until the run stalled). Not once pushed
+  // into the corridor: there the way out of everyone's way is back onto the goal.
+  const bool mouthGoal =
+      atCorridorMouth(world, goal_) && world.corridors.corridorAt(world.grid.cellAt(position)) < 0;
+  const double reach = mouthGoal ? world.grid.cellSize() : world.params.goalTolerance;
+  if (absSq(goal_ - position) >= reach * reach) return std::nullopt;
   const double sameCellSq = 0.25 * world.grid.cellSize() * world.grid.cellSize();
   const double body = 2.0 * world.params.velocityRadius();
   const double pressedSq = (body + 0.05) * (body + 0.05);

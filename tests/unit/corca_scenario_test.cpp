@@ -163,6 +163,32 @@ TEST(CorcaScenario, AgentParkedAtAMouthYieldsAsideNotIntoTheCorridor) {
   EXPECT_TRUE(d.waypoint.isApprox(coming.position));
 }
 
+// Its goal at a corridor's mouth, an agent pushed a little off it still stands in the way in: it
+// keeps yielding within a cell of the goal instead of pressing back onto it against the agent
+// coming through (Gap, 200 agents, instance 20), unless it was pushed into the corridor, where
+// the way out of everyone's way is back onto its goal.
+TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsButNotFromInsideTheCorridor) {
+  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const Vec2 goal = world.grid.centre({5, 3});
+  const auto decideAt = [&](Vec2 position) {
+    Agent agent(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
+    AgentState coming;
+    coming.id = 1;
+    coming.position = world.grid.centre({6, 3});
+    coming.waypoint = goal;
+    coming.preferredVelocity = Vec2(-1.0, 0.0);
+    coming.mode = AgentMode::kOrca;
+    Inbox inbox;
+    inbox.states = {&coming};
+    return agent.decide(world, 0, SelfState{position, Vec2::Zero()}, inbox).waypoint;
+  };
+  const Vec2 nudged = decideAt(goal + Vec2(0.0, 0.3));
+  EXPECT_GT(std::abs(nudged.y() - goal.y()), 0.5);  // aside, off the line in
+  EXPECT_EQ(world.corridors.corridorAt(world.grid.cellAt(nudged)), -1);
+  // Pushed into the door, it heads back onto its goal.
+  EXPECT_TRUE(decideAt(world.grid.centre({4, 3}) + Vec2(0.3, 0.0)).isApprox(goal));
+}
+
 // ORCA keeps an agent heading straight at a parked one creeping towards it, never pressed
 // against it: held up that close, it still makes the parked agent give way.
 TEST(CorcaScenario, AgentParkedInFrontOfAHeldUpNeighbourYields) {

@@ -117,11 +117,14 @@ std::optional<Vec2> Agent::yieldTarget(const StaticWorld& world, const Vec2& pos
   // At a corridor's mouth the way in goes through the goal: pushed a little off it, the agent
   // still stands in the way, and heading back onto it presses it against the agent coming through
   // (Gap, 200 agents: the two stood so, pressed together, until the run stalled). Not once pushed
-  // into the corridor: there the way out of everyone's way is back onto the goal.
-  const bool mouthGoal =
-      atCorridorMouth(world, goal_) && world.corridors.corridorAt(world.grid.cellAt(position)) < 0;
-  const double reach = mouthGoal ? world.grid.cellSize() : world.params.goalTolerance;
-  if (absSq(goal_ - position) >= reach * reach) return std::nullopt;
+  // into the corridor: there the way out of everyone's way is back onto its goal.
+  const double offGoalSq = absSq(goal_ - position);
+  if (offGoalSq >= world.params.goalTolerance * world.params.goalTolerance) {
+    const double cellSq = world.grid.cellSize() * world.grid.cellSize();
+    if (offGoalSq >= cellSq || !goalAtMouth_ ||
+        world.corridors.corridorAt(world.grid.cellAt(position)) >= 0)
+      return std::nullopt;
+  }
   const double sameCellSq = 0.25 * world.grid.cellSize() * world.grid.cellSize();
   const double body = 2.0 * world.params.velocityRadius();
   const double pressedSq = (body + 0.05) * (body + 0.05);
@@ -329,6 +332,10 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
     d.mode = AgentMode::kOrca;
   } else {
     driftOrigin_.reset();
+    if (!goalAtMouthKnown_) {
+      goalAtMouth_ = atCorridorMouth(world, goal_);
+      goalAtMouthKnown_ = true;
+    }
     const std::optional<Vec2> yieldTo =
         behaviour_.yieldAtGoal ? yieldTarget(world, self.position) : std::nullopt;
     if (yieldTo) d.waypoint = *yieldTo;

@@ -107,6 +107,8 @@ class Agent {
   std::optional<FallbackController> fallback_;  // -MAPF variants only
   std::vector<Vec2> route_;                     // scratch: the waypoints ahead
   bool waitedLastStep_ = false;                 // for the fallback: waiting for a corridor
+  bool goalAtMouthKnown_ = false;               // goalAtMouth_ is found on the first decision
+  bool goalAtMouth_ = false;                    // the goal is next to a corridor, outside it
 
   OrcaScratch scratch_;
   std::vector<std::pair<double, const AgentState*>> ranked_;  // selected neighbours, nearest first

@@ -32,6 +32,17 @@ std::shared_ptr<const StaticWorld> corcaWorld(const Grid& grid) {
   return std::make_shared<const StaticWorld>(grid, corcaParams());
 }
 
+// A neighbour on the move at `position`, heading for `waypoint` along `heading`.
+AgentState movingNeighbour(Vec2 position, Vec2 waypoint, Vec2 heading) {
+  AgentState s;
+  s.id = 1;
+  s.position = std::move(position);
+  s.waypoint = std::move(waypoint);
+  s.preferredVelocity = std::move(heading);
+  s.mode = AgentMode::kOrca;
+  return s;
+}
+
 // Delivers, next step, `holder`'s token for `opening` from the direction opposite the claimant's,
 // together with the claim the claimant published in `claim`.
 void deliverOpposite(LocalBus& bus, const Traversal& opening, CorridorToken holder,
@@ -133,12 +144,7 @@ TEST(CorcaScenario, AgentParkedAtAMouthYieldsAsideNotIntoTheCorridor) {
   const Vec2 goal = world.grid.centre({5, 3});
   const auto yieldTo = [&](Vec2 from, Vec2 heading) {
     Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
-    AgentState coming;
-    coming.id = 1;
-    coming.position = from;
-    coming.waypoint = goal;
-    coming.preferredVelocity = heading;
-    coming.mode = AgentMode::kOrca;
+    const AgentState coming = movingNeighbour(from, goal, heading);
     Inbox inbox;
     inbox.states = {&coming};
     return parked.decide(world, 0, SelfState{goal, Vec2::Zero()}, inbox).waypoint;
@@ -152,11 +158,7 @@ TEST(CorcaScenario, AgentParkedAtAMouthYieldsAsideNotIntoTheCorridor) {
   // Away from any corridor it changes places, as the paper has it.
   const Vec2 open = world.grid.centre({6, 1});
   Agent parked(0, open, AgentPlan{{open}, {}, {}}, behaviourOf(Algorithm::kCorca));
-  AgentState coming;
-  coming.id = 1;
-  coming.position = world.grid.centre({7, 1});
-  coming.waypoint = open;
-  coming.preferredVelocity = Vec2(-1.0, 0.0);
+  const AgentState coming = movingNeighbour(world.grid.centre({7, 1}), open, Vec2(-1.0, 0.0));
   Inbox inbox;
   inbox.states = {&coming};
   const Decision d = parked.decide(world, 0, SelfState{open, Vec2::Zero()}, inbox);
@@ -172,12 +174,7 @@ TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsButNotFromInsideTheCor
   const Vec2 goal = world.grid.centre({5, 3});
   const auto decideAt = [&](Vec2 position) {
     Agent agent(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
-    AgentState coming;
-    coming.id = 1;
-    coming.position = world.grid.centre({6, 3});
-    coming.waypoint = goal;
-    coming.preferredVelocity = Vec2(-1.0, 0.0);
-    coming.mode = AgentMode::kOrca;
+    const AgentState coming = movingNeighbour(world.grid.centre({6, 3}), goal, Vec2(-1.0, 0.0));
     Inbox inbox;
     inbox.states = {&coming};
     return agent.decide(world, 0, SelfState{position, Vec2::Zero()}, inbox).waypoint;

@@ -44,7 +44,7 @@ class CorridorTracker {
   // The corridor this agent deals with next (-1: none left).
   int corridorOfInterest() const;
   // Whether update() may still have something to say: a corridor of its plan ahead, or its goal
-  // inside one (which it holds once parked there, see holdsGoalCorridor()).
+  // inside one (which it holds with a parked token once there).
   bool hasWork() const { return next_ < traversals_.size() || !prepared_ || goalCorridor_ >= 0; }
   // The corridor whose tokens to deliver next step (-1: none). An agent that has not started
   // claiming never reads tokens, and most agents most of the time are in that phase.
@@ -52,9 +52,6 @@ class CorridorTracker {
     if (next_ >= traversals_.size()) return holding_ ? goalCorridor_ : -1;
     return phase_ == Phase::kIdle ? -1 : corridorOfInterest();
   }
-  // Parked in the corridor its goal is in, or clearing out of it for a claim it is in the way of
-  // (docs/corridor-tokens.md, "Goals inside corridors").
-  bool holdsGoalCorridor() const { return holding_; }
   // Granted a corridor it has not entered yet: the agent every waiting one holds back for.
   bool awaitingEntry() const { return phase_ == Phase::kClaiming && granted_; }
   // Every corridor this agent may ever claim, for subscriptions.
@@ -132,7 +129,9 @@ class CorridorTracker {
   bool prepared_ = false;
   int goalCorridor_ = -1;  // the corridor the goal is in, -1: none
   std::int32_t goalIndex_ = -1;
-  bool holding_ = false;  // reached its goal's corridor with its plan done (holdsGoalCorridor)
+  // In its goal's corridor with its plan done (parked there, or clearing out of it), until it is
+  // out: then it claims its way back in.
+  bool holding_ = false;
   std::int64_t deferSince_ = 0;
 };
 

@@ -151,7 +151,6 @@ TEST(CorridorTracker, ParkedInTheDoorItClearsOutForAClaimAndComesBackAfterIt) {
   EXPECT_EQ(parked.token->status, TokenStatus::kParked);
   EXPECT_EQ(parked.token->corridor, f.door());
   EXPECT_EQ(parked.token->reach, 0);
-  EXPECT_TRUE(tracker.holdsGoalCorridor());
   EXPECT_EQ(tracker.corridorToHear(), f.door());
   // A claim from the right room must pass its cell: it clears out into the right room, ahead of
   // that claim (dated -1, it is inside), moving the opposite way.

@@ -65,6 +65,11 @@ struct Params {
   std::uint32_t seed = 1;
 
   double velocityRadius() const { return radius + safetyMargin; }
+  // The corridor batch limit in steps: how long an opposite claim may wait while a stream joins,
+  // and how long an agent back out of its goal's corridor defers its claim.
+  std::int64_t corridorBatchLimitSteps() const {
+    return static_cast<std::int64_t>(corridorBatchLimit / dt);
+  }
   double wallHorizon() const { return timeHorizonObst.value_or(defaultWallHorizon(algorithm)); }
 };
 

@@ -154,8 +154,7 @@ Vec2 Agent::yieldPoint(const StaticWorld& world, const Vec2& position, const Age
   const Grid& grid = world.grid;
   const CorridorMap& corridors = world.corridors;
   if (absSq(s.preferredVelocity) <= 0.0) return s.position;
-  if (corridors.corridorAt(grid.cellAt(s.position)) < 0 && !atCorridorMouth(world, goal_))
-    return s.position;
+  if (corridors.corridorAt(grid.cellAt(s.position)) < 0 && !goalAtMouth_) return s.position;
   const Vec2 side = sideOfLine(s, position);
   const double body = 2.0 * world.params.velocityRadius();
   for (const Vec2& dir : {side, Vec2(-side)}) {

@@ -205,11 +205,9 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
     switch (phase_) {
       case Phase::kDeferring: {
         // For at most the batch limit, so that a stream of claims cannot keep it out for good.
-        const auto limit =
-            static_cast<std::int64_t>(world.params.corridorBatchLimit / world.params.dt);
         const bool inTheWay =
             (claims && claims->clearingEnd(parkedToken())) || anyoneInside(world, neighbours);
-        if (inTheWay && step - deferSince_ < limit)
+        if (inTheWay && step - deferSince_ < world.params.corridorBatchLimitSteps())
           return Outcome{std::nullopt, true, mouth(world.grid), {}};
         phase_ = Phase::kIdle;
         continue;
@@ -227,8 +225,7 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
           continue;
         }
         if (!granted_) {
-          const auto batchLimit =
-              static_cast<std::int64_t>(world.params.corridorBatchLimit / world.params.dt);
+          const std::int64_t batchLimit = world.params.corridorBatchLimitSteps();
           // No tokens at all is an empty digest: nobody else claims.
           const CorridorToken mine = token(TokenStatus::kClaim);
           const Grant verdict = claims ? claims->evaluate(mine, step, batchLimit)

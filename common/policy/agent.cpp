@@ -2,30 +2,16 @@
 
 #include <algorithm>
 
-#include "common/planning/line_of_sight.h"
+#include "common/policy/agent_geometry.h"
 
 namespace corca {
 namespace {
 
+using agent_geometry::roomAlong;
+using agent_geometry::sideOfLine;
+
 // How far beyond a pusher's reach an agent on the move keeps a drifting one from drifting back, m.
 constexpr double kDriftHoldMargin = 0.5;
-
-// Outside every corridor, next to one.
-bool atCorridorMouth(const StaticWorld& world, const Vec2& point) {
-  const Cell cell = world.grid.cellAt(point);
-  if (world.corridors.corridorAt(cell) >= 0) return false;
-  for (const Cell& o : kFourNeighbourOffsets)
-    if (world.corridors.corridorAt(Cell{cell.x + o.x, cell.y + o.y}) >= 0) return true;
-  return false;
-}
-
-// The unit vector across a neighbour's heading (its preferred velocity, not zero) pointing to the
-// side of its line that `position` is on: the way off that line.
-Vec2 sideOfLine(const AgentState& s, const Vec2& position) {
-  const Vec2 unit = s.preferredVelocity / s.preferredVelocity.norm();
-  const Vec2 side(-unit.y(), unit.x());
-  return side.dot(position - s.position) < 0.0 ? Vec2(-side) : side;
-}
 
 // A neighbour on the move whose way leads through `corridor` (it stands in it, or its waypoint
 // lies in the corridor or next to one of its ends), with `position` ahead on its line within a
@@ -53,12 +39,6 @@ bool headsThrough(const StaticWorld& world, const AgentState& s, int corridor,
   const double lateralSq = absSq(ahead) - along * along / speedSq;
   const double body = 2.0 * world.params.velocityRadius();
   return lateralSq < body * body;
-}
-
-// Room for a body's width from `from` along `dir` (a unit vector), by the true radius.
-bool roomAlong(const StaticWorld& world, const Vec2& from, const Vec2& dir) {
-  const double body = 2.0 * world.params.velocityRadius();
-  return lineOfSight(world.grid, from, from + body * dir, world.params.radius);
 }
 
 }  // namespace
@@ -105,63 +85,6 @@ Vec2 Agent::towards(const StaticWorld& world, const Vec2& position, const Vec2& 
   const double speed =
       stopThere ? std::min(world.params.maxSpeed, dist / world.params.dt) : world.params.maxSpeed;
   return delta * (speed / dist);
-}
-
-// Algorithm 3, lines 9-11: an agent sitting on its goal while it blocks a neighbour heads for the
-// neighbour's position, which breaks the standoff of zero preferred velocity. Blocking is the
-// paper's case (the goal is the neighbour's current waypoint) or, more generally, a neighbour
-// pressed against this agent whose straight way to its waypoint runs through it: a parked agent
-// otherwise pins an agent in a pocket where ORCA's best velocity is zero.
-std::optional<Vec2> Agent::yieldTarget(const StaticWorld& world, const Vec2& position) const {
-  if (!waypoints_.onFinalLeg()) return std::nullopt;
-  // At a corridor's mouth the way in goes through the goal: pushed a little off it, the agent
-  // still stands in the way, and heading back onto it presses it against the agent coming through
-  // (Gap, 200 agents: the two stood so, pressed together, until the run stalled). Not once pushed
-  // into the corridor: there the way out of everyone's way is back onto its goal.
-  const double offGoalSq = absSq(goal_ - position);
-  if (offGoalSq >= world.params.goalTolerance * world.params.goalTolerance) {
-    const double cellSq = world.grid.cellSize() * world.grid.cellSize();
-    if (offGoalSq >= cellSq || !goalAtMouth_ ||
-        world.corridors.corridorAt(world.grid.cellAt(position)) >= 0)
-      return std::nullopt;
-  }
-  const double sameCellSq = 0.25 * world.grid.cellSize() * world.grid.cellSize();
-  const double body = 2.0 * world.params.velocityRadius();
-  const double pressedSq = (body + 0.05) * (body + 0.05);
-  // A neighbour held up in front of this agent counts from a little further: ORCA keeps an agent
-  // that heads straight at a parked one creeping towards it, never quite pressed.
-  const double heldUpSq = (body + 0.3) * (body + 0.3);
-  const double heldUpSpeedSq = 0.01 * world.params.maxSpeed * world.params.maxSpeed;
-  for (const auto& [d, s] : ranked_) {
-    if (s->mode == AgentMode::kParked) continue;
-    if (absSq(s->waypoint - goal_) < sameCellSq) return yieldPoint(world, position, *s);
-    const bool close = d < pressedSq || (d < heldUpSq && absSq(s->velocity) < heldUpSpeedSq);
-    if (close && s->preferredVelocity.dot(position - s->position) > 0.0 &&
-        distSqPointSegment(s->position, s->waypoint, goal_) < body * body) {
-      return yieldPoint(world, position, *s);
-    }
-  }
-  return std::nullopt;
-}
-
-// Where to yield to: the neighbour's position, as the paper has it, unless that would take the
-// agent into a corridor without a token, in the way of a direction that may be granted: when the
-// neighbour stands in one, or the agent's goal is at a corridor's mouth, where yielding by
-// changing places with the neighbours heading in was how it ended up in the corridor (Gap, 200
-// agents: pushed through the opening and back for thousands of steps). It steps aside off the
-// neighbour's line instead, where there is room outside every corridor.
-Vec2 Agent::yieldPoint(const StaticWorld& world, const Vec2& position, const AgentState& s) const {
-  const Grid& grid = world.grid;
-  const CorridorMap& corridors = world.corridors;
-  if (absSq(s.preferredVelocity) <= 0.0) return s.position;
-  if (corridors.corridorAt(grid.cellAt(s.position)) < 0 && !goalAtMouth_) return s.position;
-  const Vec2 side = sideOfLine(s, position);
-  const double body = 2.0 * world.params.velocityRadius();
-  for (const Vec2& dir : {side, Vec2(-side)}) {
-    const Vec2 to = position + body * dir;
-    if (corridors.corridorAt(grid.cellAt(to)) < 0 && roomAlong(world, position, dir)) return to;
-  }
-  return s.position;
 }
 
 // Algorithm 5, drift mode: give way to the neighbourhood, or ease back towards where the wait
@@ -304,9 +227,9 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
   bool wait = false;
   std::optional<Vec2> clearingTarget;
   walls_.clear();
-  // With every corridor of its plan behind it, and its goal in none, the tracker has nothing
-  // left to say.
-  if (behaviour_.dependencies && corridors_.hasWork()) {
+  // With every corridor of its plan behind it, its goal in none, and not back where it entered
+  // the last one, the tracker has nothing left to say.
+  if (behaviour_.dependencies && corridors_.hasWork(world.grid.cellAt(self.position))) {
     const CorridorTracker::Outcome outcome = trackCorridors(world, step, self, inbox, parked);
     d.token = outcome.token;
     wait = outcome.wait;
@@ -331,10 +254,7 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
     d.mode = AgentMode::kOrca;
   } else {
     driftOrigin_.reset();
-    if (!goalAtMouthKnown_) {
-      goalAtMouth_ = atCorridorMouth(world, goal_);
-      goalAtMouthKnown_ = true;
-    }
+    if (!goalAtMouthKnown_) noteGoalAtMouth(world);
     const std::optional<Vec2> yieldTo =
         behaviour_.yieldAtGoal ? yieldTarget(world, self.position) : std::nullopt;
     if (yieldTo) d.waypoint = *yieldTo;

@@ -87,6 +87,9 @@ class Agent {
                         const std::vector<const AgentState*>& seen);
   std::optional<Vec2> yieldTarget(const StaticWorld& world, const Vec2& position) const;
   Vec2 yieldPoint(const StaticWorld& world, const Vec2& position, const AgentState& s) const;
+  std::optional<Vec2> aheadOfEntrant(const StaticWorld& world, const Vec2& position) const;
+  // Finds, once, whether the goal is at a corridor's mouth (goalAtMouth_, intoMouth_).
+  void noteGoalAtMouth(const StaticWorld& world);
   Vec2 towards(const StaticWorld& world, const Vec2& position, const Vec2& target,
                bool stopThere) const;
   Vec2 driftVelocity(const StaticWorld& world, const Vec2& position) const;
@@ -109,6 +112,7 @@ class Agent {
   bool waitedLastStep_ = false;                 // for the fallback: waiting for a corridor
   bool goalAtMouthKnown_ = false;               // goalAtMouth_ is found on the first decision
   bool goalAtMouth_ = false;                    // the goal is next to a corridor, outside it
+  std::optional<Vec2> intoMouth_;               // then: the unit step from the goal's cell into it
 
   OrcaScratch scratch_;
   std::vector<std::pair<double, const AgentState*>> ranked_;  // selected neighbours, nearest first

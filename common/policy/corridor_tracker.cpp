@@ -125,6 +125,48 @@ std::optional<ObstacleSegment> CorridorTracker::mouth(const Grid& grid) const {
   return wall;
 }
 
+void CorridorTracker::insertTraversal(std::size_t at, Kind kind, Traversal t, Cell entry,
+                                      std::optional<Cell> entrySide, std::optional<Cell> exitSide,
+                                      std::int32_t reach) {
+  // Never "passed" on the guidance path (advance() skips traversals the agent is beyond).
+  t.firstPathIndex = t.lastPathIndex = std::numeric_limits<int>::max();
+  const auto pos = [at](auto& v) { return v.begin() + static_cast<std::ptrdiff_t>(at); };
+  traversals_.insert(pos(traversals_), t);
+  entryCells_.insert(pos(entryCells_), entry);
+  entrySides_.insert(pos(entrySides_), entrySide);
+  exitSides_.insert(pos(exitSides_), exitSide);
+  reach_.insert(pos(reach_), reach);
+  kinds_.insert(pos(kinds_), kind);
+  next_ = at;
+  phase_ = Phase::kIdle;
+  granted_ = false;
+}
+
+void CorridorTracker::retraceIfPushedBack(Cell cell) {
+  if (phase_ != Phase::kIdle) return;
+  const std::optional<Passage> passed = lastPassed();
+  if (!passed || cell != passed->entrySide) return;
+  if (next_ < traversals_.size() && traversals_[next_].corridor == passed->corridor) return;
+  const std::size_t last = next_ - 1;
+  insertTraversal(next_, Kind::kRetrace, traversals_[last], entryCells_[last], entrySides_[last],
+                  exitSides_[last], reach_[last]);
+}
+
+bool CorridorTracker::stillInTheMouth(Cell cell) const {
+  // Released the moment it left the corridor, an agent standing in the cell outside the exit was
+  // met there by the first of the other direction, granted at once and heading in through that
+  // cell: the two pressed head-on against the wall around the mouth (Gap, 200 agents). Held one
+  // cell longer, the corridor stays its direction's, and the waiting agents step aside for it.
+  // Not when that cell is its goal, or where the next corridor of its way is entered from it:
+  // that one it must claim from there.
+  // Clearing out of its goal's corridor, an agent is out of the way once out of the corridor.
+  if (kinds_[next_] == Kind::kClearing || !exitSides_[next_] || cell != *exitSides_[next_] ||
+      cell == guidance_.back())
+    return false;
+  const std::size_t after = next_ + 1;
+  return after >= traversals_.size() || entrySides_[after] != exitSides_[next_];
+}
+
 void CorridorTracker::finishTraversal() {
   ++next_;
   phase_ = Phase::kIdle;
@@ -178,6 +220,7 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
   }
   const Cell cell = world.grid.cellAt(position);
   trackProgress(cell);
+  retraceIfPushedBack(cell);
   // Finishing one traversal may start the next, or the goal's corridor's manoeuvres, in the
   // same step; each round either returns or has started one.
   for (int round = 0; round < 3; ++round) {
@@ -276,6 +319,7 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
           phase_ = Phase::kClaiming;
           continue;
         }
+        if (stillInTheMouth(cell)) return Outcome{token(TokenStatus::kEntered), false, {}, {}};
         finishTraversal();
         continue;
     }

@@ -43,9 +43,13 @@ class CorridorTracker {
 
   // The corridor this agent deals with next (-1: none left).
   int corridorOfInterest() const;
-  // Whether update() may still have something to say: a corridor of its plan ahead, or its goal
-  // inside one (which it holds with a parked token once there).
-  bool hasWork() const { return next_ < traversals_.size() || !prepared_ || goalCorridor_ >= 0; }
+  // Whether update() may still have something to say, the agent standing in `cell`: a corridor
+  // of its plan ahead, its goal inside one (which it holds with a parked token once there), or
+  // the cell it entered the corridor it passed last by (pushed back through it).
+  bool hasWork(Cell cell) const {
+    return next_ < traversals_.size() || !prepared_ || goalCorridor_ >= 0 ||
+           (next_ > 0 && entrySides_[next_ - 1] == cell);
+  }
   // The corridor whose tokens to deliver next step (-1: none). An agent that has not started
   // claiming never reads tokens, and most agents most of the time are in that phase.
   int corridorToHear() const {
@@ -54,6 +58,20 @@ class CorridorTracker {
   }
   // Granted a corridor it has not entered yet: the agent every waiting one holds back for.
   bool awaitingEntry() const { return phase_ == Phase::kClaiming && granted_; }
+  // The corridor it passed last on its way, from outside to outside, and by which cells.
+  struct Passage {
+    int corridor = -1;
+    Cell entrySide;
+    Cell exitSide;
+  };
+  std::optional<Passage> lastPassed() const {
+    if (next_ == 0) return std::nullopt;
+    const std::size_t last = next_ - 1;
+    if ((kinds_[last] != Kind::kPlan && kinds_[last] != Kind::kRetrace) || !entrySides_[last] ||
+        !exitSides_[last] || *entrySides_[last] == *exitSides_[last])
+      return std::nullopt;
+    return Passage{traversals_[last].corridor, *entrySides_[last], *exitSides_[last]};
+  }
   // Every corridor this agent may ever claim, for subscriptions.
   std::vector<int> corridorsUsed() const;
   const Traversal* current() const {
@@ -66,7 +84,10 @@ class CorridorTracker {
   enum class Phase { kIdle, kDeferring, kClaiming, kInside };
   // Traversals of the plan, and the two an agent whose goal is inside a corridor adds when it
   // must let a claim past: out through the claimant's end, then back in to its goal.
-  enum class Kind { kPlan, kClearing, kReentry };
+  // kRetrace: pushed back out through the end it entered a corridor of its plan by, after it had
+  // passed it (tokenless, swept along by the other direction's stream), the agent passes it again
+  // by a claim like any other; without one it pressed head-on into that stream at the mouth.
+  enum class Kind { kPlan, kClearing, kReentry, kRetrace };
 
   // What needs the map: how deep each traversal goes, and the goal's corridor and cell.
   void prepare(const StaticWorld& world);
@@ -87,6 +108,12 @@ class CorridorTracker {
   CorridorToken parkedToken() const {
     return CorridorToken{agent_, goalCorridor_, 0, 0, TokenStatus::kParked, goalIndex_, true};
   }
+  // Inserts a traversal at `at` and makes it the next one.
+  void insertTraversal(std::size_t at, Kind kind, Traversal t, Cell entry,
+                       std::optional<Cell> entrySide, std::optional<Cell> exitSide,
+                       std::int32_t reach);
+  // Back at the entry side of the corridor it passed last: that traversal again, first.
+  void retraceIfPushedBack(Cell cell);
   void addManoeuvre(Kind kind, int direction, Cell entry, std::optional<Cell> entrySide,
                     std::optional<Cell> exitSide, std::int32_t reach);
   // The main state machine over traversals_[next_ ...]; nullopt once none is left.
@@ -102,6 +129,8 @@ class CorridorTracker {
   std::int64_t stepsToArrive(const StaticWorld& world, const Vec2& position) const;
   double distanceToEntry(const StaticWorld& world, const Vec2& position) const;
   CorridorToken token(TokenStatus status) const;
+  // Out of the corridor into the cell beyond its exit, which it still holds the corridor in.
+  bool stillInTheMouth(Cell cell) const;
   void finishTraversal();
   void trackProgress(Cell cell);
   std::optional<ObstacleSegment> mouth(const Grid& grid) const;

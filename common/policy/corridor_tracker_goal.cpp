@@ -24,18 +24,9 @@ void CorridorTracker::addManoeuvre(Kind kind, int direction, Cell entry,
   Traversal t;
   t.corridor = goalCorridor_;
   t.direction = direction;
-  // Never "passed" on the guidance path (update() skips traversals the agent is beyond).
-  t.firstPathIndex = t.lastPathIndex = std::numeric_limits<int>::max();
   t.entersFromOutside = entrySide.has_value();
   t.leavesToOutside = exitSide.has_value();
-  traversals_.push_back(t);
-  entryCells_.push_back(entry);
-  entrySides_.push_back(entrySide);
-  exitSides_.push_back(exitSide);
-  reach_.push_back(reach);
-  kinds_.push_back(kind);
-  next_ = traversals_.size() - 1;
-  granted_ = false;
+  insertTraversal(traversals_.size(), kind, t, entry, entrySide, exitSide, reach);
 }
 
 std::optional<CorridorTracker::Outcome> CorridorTracker::holdGoalCorridor(

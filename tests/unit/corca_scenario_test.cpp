@@ -167,23 +167,66 @@ TEST(CorcaScenario, AgentParkedAtAMouthYieldsAsideNotIntoTheCorridor) {
 
 // Its goal at a corridor's mouth, an agent pushed a little off it still stands in the way in: it
 // keeps yielding within a cell of the goal instead of pressing back onto it against the agent
-// coming through (Gap, 200 agents, instance 20), unless it was pushed into the corridor, where
-// the way out of everyone's way is back onto its goal.
-TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsButNotFromInsideTheCorridor) {
+// coming through (Gap, 200 agents, instance 20). Pushed into the corridor, it goes out at the far
+// end ahead of an agent coming in through its goal's mouth, and with nobody coming it heads back
+// onto its goal.
+TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsAndGoesOutAheadOfAnEntrant) {
   const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
   const Vec2 goal = world.grid.centre({5, 3});
-  const auto decideAt = [&](Vec2 position) {
-    Agent agent(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
-    const AgentState coming = movingNeighbour(world.grid.centre({6, 3}), goal, Vec2(-1.0, 0.0));
+  // Come from the left room through the door, which it claimed, entered and left for its goal.
+  AgentPlan plan{{world.grid.centre({2, 3}), goal}, {}, {}};
+  for (int x = 2; x <= 5; ++x) plan.guidance.push_back(Cell{x, 3});
+  plan.traversals = corridorTraversals(world.corridors, plan.guidance);
+  const auto decideAt = [&](Vec2 position, const AgentState& coming) {
+    Agent agent(0, goal, plan, behaviourOf(Algorithm::kCorca));
+    const Inbox none;
+    std::int64_t step = 0;
+    for (const int x : {3, 3, 4, 5})
+      agent.decide(world, step++, SelfState{world.grid.centre({x, 3}), Vec2::Zero()}, none);
     Inbox inbox;
     inbox.states = {&coming};
-    return agent.decide(world, 0, SelfState{position, Vec2::Zero()}, inbox).waypoint;
+    return agent.decide(world, step, SelfState{position, Vec2::Zero()}, inbox).waypoint;
   };
-  const Vec2 nudged = decideAt(goal + Vec2(0.0, 0.3));
+  const AgentState entrant = movingNeighbour(world.grid.centre({6, 3}), goal, Vec2(-1.0, 0.0));
+  const Vec2 nudged = decideAt(goal + Vec2(0.0, 0.3), entrant);
   EXPECT_GT(std::abs(nudged.y() - goal.y()), 0.5);  // aside, off the line in
   EXPECT_EQ(world.corridors.corridorAt(world.grid.cellAt(nudged)), -1);
-  // Pushed into the door, it heads back onto its goal.
-  EXPECT_TRUE(decideAt(world.grid.centre({4, 3}) + Vec2(0.3, 0.0)).isApprox(goal));
+  const Vec2 inTheDoor = world.grid.centre({4, 3}) + Vec2(0.3, 0.0);
+  EXPECT_TRUE(decideAt(inTheDoor, entrant).isApprox(world.grid.centre({3, 3})));
+  // Someone leaving the far room the other way is not coming in through the goal's mouth.
+  const AgentState leaving = movingNeighbour(world.grid.centre({2, 3}), goal, Vec2(1.0, 0.0));
+  EXPECT_TRUE(decideAt(inTheDoor, leaving).isApprox(goal));
+}
+
+// Whoever comes through the mouth passes the goal's cell along the corridor's axis: an agent
+// parked there steps off that axis, on the side away from a neighbour coming at an angle, not off
+// the neighbour's own line, which led across its way.
+TEST(CorcaScenario, AgentParkedAtAMouthStepsOffTheCorridorsAxisAwayFromTheEntrant) {
+  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const Vec2 goal = world.grid.centre({5, 3});
+  Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
+  const Vec2 from = world.grid.centre({6, 4});
+  const AgentState coming = movingNeighbour(from, goal, (goal - from).normalized());
+  Inbox inbox;
+  inbox.states = {&coming};
+  const Vec2 to = parked.decide(world, 0, SelfState{goal, Vec2::Zero()}, inbox).waypoint;
+  EXPECT_NEAR(to.x(), goal.x(), 1e-9);
+  EXPECT_LT(to.y(), goal.y() - 0.5);
+}
+
+// Agents waiting for the door have its mouth, the goal here, as their waypoint, but they are not
+// coming: the agent parked there stays.
+TEST(CorcaScenario, AgentParkedAtAMouthDoesNotYieldToTheAgentsWaitingThere) {
+  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const Vec2 goal = world.grid.centre({5, 3});
+  Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
+  AgentState waiting = movingNeighbour(world.grid.centre({6, 2}), goal, Vec2::Zero());
+  waiting.mode = AgentMode::kDrift;
+  waiting.waitingCorridor = world.corridors.corridorAt({4, 3});
+  Inbox inbox;
+  inbox.states = {&waiting};
+  const Decision d = parked.decide(world, 0, SelfState{goal, Vec2::Zero()}, inbox);
+  EXPECT_TRUE(d.waypoint.isApprox(goal));
 }
 
 // ORCA keeps an agent heading straight at a parked one creeping towards it, never pressed

@@ -1,5 +1,6 @@
 // CheckDependency's claims (corridor_tracker.h): when a claim is dated and when it is re-dated,
-// when a grant is given up, and how an agent parked inside a corridor lets a claim past.
+// when a grant is given up, passing a corridor again after being pushed back through it, and how
+// an agent parked inside a corridor lets a claim past.
 #include "common/policy/corridor_tracker.h"
 
 #include <gtest/gtest.h>
@@ -132,6 +133,67 @@ TEST(CorridorTracker, AGrantedAgentGettingNearerKeepsItsGrant) {
     ASSERT_TRUE(out.token);
     ASSERT_EQ(out.token->status, TokenStatus::kGranted) << step;
   }
+}
+
+// Through the door and out on the right, then swept back through it by the other direction's
+// stream: it claims the door again, the way it first passed it, before heading back.
+TEST(CorridorTracker, PushedBackThroughADoorItHadPassedItClaimsTheDoorAgain) {
+  DoorCrossing f;
+  const int direction = f.plan.traversals.front().direction;
+  CorridorTracker tracker(0, f.plan);
+  ASSERT_TRUE(tracker.update(f.world, 0, f.at(3), false, nullptr, {}).token);
+  ASSERT_EQ(tracker.update(f.world, 1, f.at(3), false, nullptr, {}).token->status,
+            TokenStatus::kGranted);
+  ASSERT_EQ(tracker.update(f.world, 2, f.at(4), false, nullptr, {}).token->status,
+            TokenStatus::kEntered);
+  ASSERT_TRUE(tracker.update(f.world, 3, f.at(5), false, nullptr, {}).token);
+  EXPECT_FALSE(tracker.update(f.world, 4, f.at(6), false, nullptr, {}).token);
+  EXPECT_EQ(tracker.corridorToHear(), -1);
+
+  const auto back = tracker.update(f.world, 20, f.at(3), false, nullptr, {});
+  ASSERT_TRUE(back.token);
+  EXPECT_EQ(back.token->corridor, f.door());
+  EXPECT_EQ(back.token->direction, direction);
+  EXPECT_EQ(back.token->status, TokenStatus::kClaim);
+  EXPECT_EQ(tracker.corridorToHear(), f.door());
+  // An opposite claim that came first makes it wait on this side, as any claimant.
+  const std::vector<CorridorToken> seen = {f.token(1, 1 - direction, 15), *back.token};
+  const DigestVerdicts verdicts(seen, f.door());
+  EXPECT_TRUE(tracker.update(f.world, 21, f.at(3), false, &verdicts, {}).wait);
+  // Through again, it is done with the door.
+  ASSERT_EQ(tracker.update(f.world, 40, f.at(3), false, nullptr, {}).token->status,
+            TokenStatus::kGranted);
+  ASSERT_EQ(tracker.update(f.world, 41, f.at(4), false, nullptr, {}).token->status,
+            TokenStatus::kEntered);
+  EXPECT_FALSE(tracker.update(f.world, 42, f.at(6), false, nullptr, {}).token);
+  EXPECT_EQ(tracker.corridorToHear(), -1);
+}
+
+// Out of the door, an agent still holds it from the cell beyond the exit, where the first of the
+// other direction would otherwise meet it head-on; past that cell it lets go.
+TEST(CorridorTracker, LeavingTheDoorItHoldsItUntilPastTheCellBeyondTheExit) {
+  DoorCrossing f;
+  f.plan.guidance.push_back(Cell{7, 2});  // its goal lies beyond that cell
+  CorridorTracker tracker(0, f.plan);
+  ASSERT_TRUE(tracker.update(f.world, 0, f.at(3), false, nullptr, {}).token);
+  ASSERT_TRUE(tracker.update(f.world, 1, f.at(3), false, nullptr, {}).token);
+  ASSERT_EQ(tracker.update(f.world, 2, f.at(4), false, nullptr, {}).token->status,
+            TokenStatus::kEntered);
+  const auto beyond = tracker.update(f.world, 3, f.at(5), false, nullptr, {});
+  ASSERT_TRUE(beyond.token);
+  EXPECT_EQ(beyond.token->status, TokenStatus::kEntered);
+  EXPECT_FALSE(beyond.wait);
+  EXPECT_FALSE(tracker.update(f.world, 4, f.at(6), false, nullptr, {}).token);
+
+  // With its goal in that cell it lets go on leaving the door: it would hold it for good.
+  DoorCrossing g;
+  g.plan.guidance.resize(5);  // (1, 3) to (5, 3)
+  g.plan.traversals = corridorTraversals(g.world.corridors, g.plan.guidance);
+  CorridorTracker parking(0, g.plan);
+  ASSERT_TRUE(parking.update(g.world, 0, g.at(3), false, nullptr, {}).token);
+  ASSERT_TRUE(parking.update(g.world, 1, g.at(3), false, nullptr, {}).token);
+  ASSERT_TRUE(parking.update(g.world, 2, g.at(4), false, nullptr, {}).token);
+  EXPECT_FALSE(parking.update(g.world, 3, g.at(5) + Vec2(0.0, 0.3), false, nullptr, {}).token);
 }
 
 // An agent whose goal is the door itself, come from the left room.

@@ -198,6 +198,30 @@ TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsAndGoesOutAheadOfAnEnt
   EXPECT_TRUE(decideAt(inTheDoor, leaving).isApprox(goal));
 }
 
+// An agent that has passed every corridor of its plan still claims the last one again once pushed
+// back to the side it entered it from: the tracker is consulted there, not only while a corridor
+// of the plan lies ahead.
+TEST(CorcaScenario, AgentPushedBackThroughTheDoorItPassedClaimsItAgain) {
+  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const Vec2 goal = world.grid.centre({6, 3});
+  AgentPlan plan{{world.grid.centre({2, 3}), goal}, {}, {}};
+  for (int x = 2; x <= 6; ++x) plan.guidance.push_back(Cell{x, 3});
+  plan.traversals = corridorTraversals(world.corridors, plan.guidance);
+  Agent agent(0, goal, plan, behaviourOf(Algorithm::kCorca));
+  const Inbox none;
+  std::int64_t step = 0;
+  for (const int x : {3, 3, 4, 5, 6})
+    agent.decide(world, step++, SelfState{world.grid.centre({x, 3}), Vec2::Zero()}, none);
+  EXPECT_FALSE(
+      agent.decide(world, step++, SelfState{world.grid.centre({6, 2}), Vec2::Zero()}, none).token);
+  const Decision back =
+      agent.decide(world, step, SelfState{world.grid.centre({3, 3}), Vec2::Zero()}, none);
+  ASSERT_TRUE(back.token);
+  EXPECT_EQ(back.token->corridor, world.corridors.corridorAt({4, 3}));
+  EXPECT_EQ(back.token->direction, plan.traversals.front().direction);
+  EXPECT_EQ(back.token->status, TokenStatus::kClaim);
+}
+
 // Whoever comes through the mouth passes the goal's cell along the corridor's axis: an agent
 // parked there steps off that axis, on the side away from a neighbour coming at an angle, not off
 // the neighbour's own line, which led across its way.

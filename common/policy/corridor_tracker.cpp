@@ -157,9 +157,9 @@ bool CorridorTracker::stillInTheMouth(Cell cell) const {
   // met there by the first of the other direction, granted at once and heading in through that
   // cell: the two pressed head-on against the wall around the mouth (Gap, 200 agents). Held one
   // cell longer, the corridor stays its direction's, and the waiting agents step aside for it.
-  // Not when that cell is its goal, or where the next corridor of its way is entered from it:
-  // that one it must claim from there.
-  // Clearing out of its goal's corridor, an agent is out of the way once out of the corridor.
+  // Not when that cell is its goal (it would hold the corridor for good), where the next corridor
+  // of its way is entered from it (that one it must claim from there), or when clearing out of
+  // its goal's corridor (it is out of the claimant's way once out of the corridor).
   if (kinds_[next_] == Kind::kClearing || !exitSides_[next_] || cell != *exitSides_[next_] ||
       cell == guidance_.back())
     return false;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 
 #include "common/engine/local_bus.h"
 #include "common/engine/simulation.h"
@@ -165,24 +166,38 @@ TEST(CorcaScenario, AgentParkedAtAMouthYieldsAsideNotIntoTheCorridor) {
   EXPECT_TRUE(d.waypoint.isApprox(coming.position));
 }
 
+// In twoRoomsWithADoor, a plan along the middle row from (2, 3) to (lastX, 3), through the door.
+AgentPlan alongTheMiddleRow(const StaticWorld& world, int lastX) {
+  AgentPlan plan{{world.grid.centre({2, 3}), world.grid.centre({lastX, 3})}, {}, {}};
+  for (int x = 2; x <= lastX; ++x) plan.guidance.push_back(Cell{x, 3});
+  plan.traversals = corridorTraversals(world.corridors, plan.guidance);
+  return plan;
+}
+
+// One decision per cell of the middle row in `xs`, hearing nobody (every claim is granted);
+// returns the next step.
+std::int64_t walkTheMiddleRow(Agent& agent, const StaticWorld& world,
+                              std::initializer_list<int> xs) {
+  const Inbox none;
+  std::int64_t step = 0;
+  for (const int x : xs)
+    agent.decide(world, step++, SelfState{world.grid.centre({x, 3}), Vec2::Zero()}, none);
+  return step;
+}
+
 // Its goal at a corridor's mouth, an agent pushed a little off it still stands in the way in: it
 // keeps yielding within a cell of the goal instead of pressing back onto it against the agent
-// coming through (Gap, 200 agents, instance 20). Pushed into the corridor, it goes out at the far
-// end ahead of an agent coming in through its goal's mouth, and with nobody coming it heads back
-// onto its goal.
+// coming through (Gap, 200 agents, instance 20). Pushed back into the corridor it came by, it
+// goes out the way it came ahead of an agent coming in through its goal's mouth, and with nobody
+// coming it heads back onto its goal.
 TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsAndGoesOutAheadOfAnEntrant) {
   const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
   const Vec2 goal = world.grid.centre({5, 3});
   // Come from the left room through the door, which it claimed, entered and left for its goal.
-  AgentPlan plan{{world.grid.centre({2, 3}), goal}, {}, {}};
-  for (int x = 2; x <= 5; ++x) plan.guidance.push_back(Cell{x, 3});
-  plan.traversals = corridorTraversals(world.corridors, plan.guidance);
+  const AgentPlan plan = alongTheMiddleRow(world, 5);
   const auto decideAt = [&](Vec2 position, const AgentState& coming) {
     Agent agent(0, goal, plan, behaviourOf(Algorithm::kCorca));
-    const Inbox none;
-    std::int64_t step = 0;
-    for (const int x : {3, 3, 4, 5})
-      agent.decide(world, step++, SelfState{world.grid.centre({x, 3}), Vec2::Zero()}, none);
+    const std::int64_t step = walkTheMiddleRow(agent, world, {3, 3, 4, 5});
     Inbox inbox;
     inbox.states = {&coming};
     return agent.decide(world, step, SelfState{position, Vec2::Zero()}, inbox).waypoint;
@@ -204,14 +219,10 @@ TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsAndGoesOutAheadOfAnEnt
 TEST(CorcaScenario, AgentPushedBackThroughTheDoorItPassedClaimsItAgain) {
   const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
   const Vec2 goal = world.grid.centre({6, 3});
-  AgentPlan plan{{world.grid.centre({2, 3}), goal}, {}, {}};
-  for (int x = 2; x <= 6; ++x) plan.guidance.push_back(Cell{x, 3});
-  plan.traversals = corridorTraversals(world.corridors, plan.guidance);
+  const AgentPlan plan = alongTheMiddleRow(world, 6);
   Agent agent(0, goal, plan, behaviourOf(Algorithm::kCorca));
+  std::int64_t step = walkTheMiddleRow(agent, world, {3, 3, 4, 5, 6});
   const Inbox none;
-  std::int64_t step = 0;
-  for (const int x : {3, 3, 4, 5, 6})
-    agent.decide(world, step++, SelfState{world.grid.centre({x, 3}), Vec2::Zero()}, none);
   EXPECT_FALSE(
       agent.decide(world, step++, SelfState{world.grid.centre({6, 2}), Vec2::Zero()}, none).token);
   const Decision back =

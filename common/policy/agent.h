@@ -88,7 +88,7 @@ class Agent {
   std::optional<Vec2> yieldTarget(const StaticWorld& world, const Vec2& position) const;
   Vec2 yieldPoint(const StaticWorld& world, const Vec2& position, const AgentState& s) const;
   std::optional<Vec2> aheadOfEntrant(const StaticWorld& world, const Vec2& position) const;
-  // Finds, once, whether the goal is at a corridor's mouth (goalAtMouth_, intoMouth_).
+  // Finds, once, whether the goal is at a corridor's mouth (intoMouth_).
   void noteGoalAtMouth(const StaticWorld& world);
   Vec2 towards(const StaticWorld& world, const Vec2& position, const Vec2& target,
                bool stopThere) const;
@@ -110,9 +110,9 @@ class Agent {
   std::optional<FallbackController> fallback_;  // -MAPF variants only
   std::vector<Vec2> route_;                     // scratch: the waypoints ahead
   bool waitedLastStep_ = false;                 // for the fallback: waiting for a corridor
-  bool goalAtMouthKnown_ = false;               // goalAtMouth_ is found on the first decision
-  bool goalAtMouth_ = false;                    // the goal is next to a corridor, outside it
-  std::optional<Vec2> intoMouth_;               // then: the unit step from the goal's cell into it
+  bool goalAtMouthKnown_ = false;               // intoMouth_ is found on the first decision
+  // The goal is next to a corridor, outside it: the unit step from the goal's cell into it.
+  std::optional<Vec2> intoMouth_;
 
   OrcaScratch scratch_;
   std::vector<std::pair<double, const AgentState*>> ranked_;  // selected neighbours, nearest first

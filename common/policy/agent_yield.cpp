@@ -24,7 +24,6 @@ std::optional<Vec2> intoCorridorFromMouth(const StaticWorld& world, const Vec2& 
 
 void Agent::noteGoalAtMouth(const StaticWorld& world) {
   intoMouth_ = intoCorridorFromMouth(world, goal_);
-  goalAtMouth_ = intoMouth_.has_value();
   goalAtMouthKnown_ = true;
 }
 
@@ -43,7 +42,7 @@ std::optional<Vec2> Agent::yieldTarget(const StaticWorld& world, const Vec2& pos
   const double offGoalSq = absSq(goal_ - position);
   if (offGoalSq >= world.params.goalTolerance * world.params.goalTolerance) {
     const double cellSq = world.grid.cellSize() * world.grid.cellSize();
-    if (!goalAtMouth_) return std::nullopt;
+    if (!intoMouth_) return std::nullopt;
     if (world.corridors.corridorAt(world.grid.cellAt(position)) >= 0)
       return aheadOfEntrant(world, position);
     if (offGoalSq >= cellSq) return std::nullopt;
@@ -103,31 +102,32 @@ Vec2 Agent::yieldPoint(const StaticWorld& world, const Vec2& position, const Age
   const Grid& grid = world.grid;
   const CorridorMap& corridors = world.corridors;
   if (absSq(s.preferredVelocity) <= 0.0) return s.position;
-  if (corridors.corridorAt(grid.cellAt(s.position)) < 0 && !goalAtMouth_) return s.position;
+  if (corridors.corridorAt(grid.cellAt(s.position)) < 0 && !intoMouth_) return s.position;
   const double body = 2.0 * world.params.velocityRadius();
-  if (goalAtMouth_) {
+  // A body's width from `from` along `dir`, with room on the way and outside every corridor.
+  const auto aside = [&](const Vec2& from, const Vec2& dir) -> std::optional<Vec2> {
+    const Vec2 to = from + body * dir;
+    if (corridors.corridorAt(grid.cellAt(to)) < 0 && roomAlong(world, from, dir)) return to;
+    return std::nullopt;
+  };
+  if (intoMouth_) {
     // Whoever comes through the mouth passes the goal's cell along the corridor's axis, however
     // it approaches: off that axis, along the wall around the mouth, on the side away from the
     // neighbour. Off the neighbour's own line instead, an agent met by one coming in at an angle
     // stepped across its way and was pushed into the corridor ahead of it (Gap, 200 agents).
     Vec2 across(-intoMouth_->y(), intoMouth_->x());
     if (across.dot(s.position - goal_) > 0.0) across = -across;
-    for (const Vec2& dir : {across, Vec2(-across)}) {
-      const Vec2 to = goal_ + body * dir;
-      if (corridors.corridorAt(grid.cellAt(to)) < 0 && roomAlong(world, goal_, dir)) return to;
-    }
+    for (const Vec2& dir : {across, Vec2(-across)})
+      if (const auto to = aside(goal_, dir)) return *to;
   }
   const Vec2 side = sideOfLine(s, position);
   // Room is judged where the agent stands, then from its cell's centre: pressed off its goal
   // towards the wall beside a mouth, it has no room where it stands, and heading for the
   // neighbour's position instead walked it into the corridor (Gap, 200 agents, instance 20).
   const Vec2 centre = grid.centre(grid.cellAt(position));
-  for (const Vec2& from : {position, centre}) {
-    for (const Vec2& dir : {side, Vec2(-side)}) {
-      const Vec2 to = from + body * dir;
-      if (corridors.corridorAt(grid.cellAt(to)) < 0 && roomAlong(world, from, dir)) return to;
-    }
-  }
+  for (const Vec2& from : {position, centre})
+    for (const Vec2& dir : {side, Vec2(-side)})
+      if (const auto to = aside(from, dir)) return *to;
   return s.position;
 }
 

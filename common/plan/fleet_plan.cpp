@@ -68,7 +68,9 @@ FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tas
     starts.push_back(world.grid.cellAt(t.start));
     goals.push_back(world.grid.cellAt(t.goal));
   }
-  GuidanceResult guidance = planGuidance(world.grid, starts, goals, options);
+  GuidanceOptions shaped = options;
+  shaped.shapeRadius = world.params.velocityRadius();
+  GuidanceResult guidance = planGuidance(world.grid, starts, goals, shaped);
   FleetPlan plan;
   plan.guidance = GuidanceSummary{true, guidance.solved, guidance.failure, guidance.sumOfCosts,
                                   guidance.sumOfShortest};

@@ -28,7 +28,8 @@ double centreDistance(Cell a, Cell b, double cellSize) {
 }  // namespace
 
 std::optional<std::vector<Vec2>> thetaStarPath(const Grid& grid, const Vec2& start,
-                                               const Vec2& goal, double radius) {
+                                               const Vec2& goal, double radius, SightTests tests) {
+  const bool lazy = tests == SightTests::kLazy;
   const Cell startCell = grid.cellAt(start);
   const Cell goalCell = grid.cellAt(goal);
   if (grid.blocked(startCell) || grid.blocked(goalCell)) return std::nullopt;
@@ -64,22 +65,49 @@ std::optional<std::vector<Vec2>> thetaStarPath(const Grid& grid, const Vec2& sta
     open.pop_back();
     // Improved cells are pushed again rather than re-keyed; the outdated copies are dropped here.
     if (closed[top.cell] != 0 || top.g != g[top.cell]) continue;
+
+    const Cell c = grid.cellOf(top.cell);
+    // The 8-connected moves out of c that cut no corner.
+    const auto stepFrom = [&](const Cell& o, Cell& nb) {
+      nb = Cell{c.x + o.x, c.y + o.y};
+      if (grid.blocked(nb)) return false;
+      return o.x == 0 || o.y == 0 ||
+             (!grid.blocked(Cell{c.x + o.x, c.y}) && !grid.blocked(Cell{c.x, c.y + o.y}));
+    };
+    if (lazy && top.cell != startIndex && !visible(grid.cellOf(parent[top.cell]), c)) {
+      double best = std::numeric_limits<double>::infinity();
+      int via = -1;
+      Cell nb;
+      for (const Cell& o : kEightNeighbourOffsets) {
+        if (!stepFrom(o, nb) || closed[grid.index(nb)] == 0) continue;
+        const double cost = g[grid.index(nb)] + centreDistance(nb, c, s);
+        if (cost < best && visible(nb, c)) {
+          best = cost;
+          via = grid.index(nb);
+        }
+      }
+      if (via == -1) {
+        // Only with a radius above half a cell: no expanded neighbour reaches c after all, so c
+        // waits to be reached again.
+        g[top.cell] = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      g[top.cell] = best;
+      parent[top.cell] = via;
+    }
     closed[top.cell] = 1;
     if (top.cell == goalIndex) break;
 
-    const Cell c = grid.cellOf(top.cell);
     const int up = parent[top.cell];
     const Cell upCell = grid.cellOf(up);
+    Cell nb;
     for (const Cell& o : kEightNeighbourOffsets) {
-      const Cell nb{c.x + o.x, c.y + o.y};
-      if (grid.blocked(nb)) continue;
-      if (o.x != 0 && o.y != 0 &&
-          (grid.blocked(Cell{c.x + o.x, c.y}) || grid.blocked(Cell{c.x, c.y + o.y}))) {
-        continue;
-      }
+      if (!stepFrom(o, nb)) continue;
       const int ni = grid.index(nb);
       if (closed[ni] != 0) continue;
-      if (visible(upCell, nb)) {
+      if (lazy) {
+        relax(ni, up, g[up] + centreDistance(upCell, nb, s));
+      } else if (visible(upCell, nb)) {
         relax(ni, up, g[up] + centreDistance(upCell, nb, s));
       } else if (up != top.cell && visible(c, nb)) {
         // The grid move itself is checked too (at the start it just was): with a radius above

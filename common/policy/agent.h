@@ -87,6 +87,9 @@ class Agent {
                         const std::vector<const AgentState*>& seen);
   std::optional<Vec2> yieldTarget(const StaticWorld& world, const Vec2& position) const;
   Vec2 yieldPoint(const StaticWorld& world, const Vec2& position, const AgentState& s) const;
+  std::optional<Vec2> offTheirLine(const StaticWorld& world, const Vec2& position,
+                                   const AgentState& s) const;
+  std::optional<Vec2> clearOfGoalTaker(const StaticWorld& world, const Vec2& position) const;
   std::optional<Vec2> aheadOfEntrant(const StaticWorld& world, const Vec2& position) const;
   // Finds, once, whether the goal is at a corridor's mouth (intoMouth_).
   void noteGoalAtMouth(const StaticWorld& world);

@@ -20,6 +20,14 @@ std::optional<Vec2> intoCorridorFromMouth(const StaticWorld& world, const Vec2& 
   return std::nullopt;
 }
 
+// A body's width from `from` along `dir`, with room on the way and outside every corridor.
+std::optional<Vec2> bodyAside(const StaticWorld& world, const Vec2& from, const Vec2& dir) {
+  const Vec2 to = from + 2.0 * world.params.velocityRadius() * dir;
+  if (world.corridors.corridorAt(world.grid.cellAt(to)) < 0 && roomAlong(world, from, dir))
+    return to;
+  return std::nullopt;
+}
+
 }  // namespace
 
 void Agent::noteGoalAtMouth(const StaticWorld& world) {
@@ -41,6 +49,7 @@ std::optional<Vec2> Agent::yieldTarget(const StaticWorld& world, const Vec2& pos
   // in through that mouth.
   const double offGoalSq = absSq(goal_ - position);
   if (offGoalSq >= world.params.goalTolerance * world.params.goalTolerance) {
+    if (const auto clear = clearOfGoalTaker(world, position)) return clear;
     const double cellSq = world.grid.cellSize() * world.grid.cellSize();
     if (!intoMouth_) return std::nullopt;
     if (world.corridors.corridorAt(world.grid.cellAt(position)) >= 0)
@@ -65,6 +74,24 @@ std::optional<Vec2> Agent::yieldTarget(const StaticWorld& world, const Vec2& pos
     if (close && s->preferredVelocity.dot(position - s->position) > 0.0 &&
         distSqPointSegment(s->position, s->waypoint, goal_) < body * body) {
       return yieldPoint(world, position, *s);
+    }
+  }
+  return std::nullopt;
+}
+
+// Near its goal with a neighbour on its way elsewhere standing on it, and in that neighbour's way
+// out: the agent steps off the neighbour's line, as a parked one would, and comes back once it
+// has gone. Heading for its goal, it pressed the neighbour into the corner of the room the goal
+// lay in, and neither ever moved again (room, 50 agents, instance 17: the neighbour had been
+// pushed through a door while waiting for another).
+std::optional<Vec2> Agent::clearOfGoalTaker(const StaticWorld& world, const Vec2& position) const {
+  const double body = 2.0 * world.params.velocityRadius();
+  if (absSq(goal_ - position) >= 4.0 * body * body) return std::nullopt;
+  for (const auto& [d, s] : ranked_) {
+    if (s->mode != AgentMode::kOrca || absSq(s->position - goal_) >= body * body) continue;
+    if (s->preferredVelocity.dot(position - s->position) > 0.0 &&
+        distSqPointSegment(s->position, s->waypoint, position) < body * body) {
+      return offTheirLine(world, position, *s);
     }
   }
   return std::nullopt;
@@ -103,13 +130,6 @@ Vec2 Agent::yieldPoint(const StaticWorld& world, const Vec2& position, const Age
   const CorridorMap& corridors = world.corridors;
   if (absSq(s.preferredVelocity) <= 0.0) return s.position;
   if (corridors.corridorAt(grid.cellAt(s.position)) < 0 && !intoMouth_) return s.position;
-  const double body = 2.0 * world.params.velocityRadius();
-  // A body's width from `from` along `dir`, with room on the way and outside every corridor.
-  const auto aside = [&](const Vec2& from, const Vec2& dir) -> std::optional<Vec2> {
-    const Vec2 to = from + body * dir;
-    if (corridors.corridorAt(grid.cellAt(to)) < 0 && roomAlong(world, from, dir)) return to;
-    return std::nullopt;
-  };
   if (intoMouth_) {
     // Whoever comes through the mouth passes the goal's cell along the corridor's axis, however
     // it approaches: off that axis, along the wall around the mouth, on the side away from the
@@ -118,17 +138,24 @@ Vec2 Agent::yieldPoint(const StaticWorld& world, const Vec2& position, const Age
     Vec2 across(-intoMouth_->y(), intoMouth_->x());
     if (across.dot(s.position - goal_) > 0.0) across = -across;
     for (const Vec2& dir : {across, Vec2(-across)})
-      if (const auto to = aside(goal_, dir)) return *to;
+      if (const auto to = bodyAside(world, goal_, dir)) return *to;
   }
+  return offTheirLine(world, position, s).value_or(s.position);
+}
+
+// A body's width off the neighbour's line, with room on the way and outside every corridor.
+// Room is judged where the agent stands, then from its cell's centre: pressed off its goal
+// towards the wall beside a mouth, it has no room where it stands, and heading for the
+// neighbour's position instead walked it into the corridor (Gap, 200 agents, instance 20).
+std::optional<Vec2> Agent::offTheirLine(const StaticWorld& world, const Vec2& position,
+                                        const AgentState& s) const {
+  const Grid& grid = world.grid;
   const Vec2 side = sideOfLine(s, position);
-  // Room is judged where the agent stands, then from its cell's centre: pressed off its goal
-  // towards the wall beside a mouth, it has no room where it stands, and heading for the
-  // neighbour's position instead walked it into the corridor (Gap, 200 agents, instance 20).
   const Vec2 centre = grid.centre(grid.cellAt(position));
   for (const Vec2& from : {position, centre})
     for (const Vec2& dir : {side, Vec2(-side)})
-      if (const auto to = aside(from, dir)) return *to;
-  return s.position;
+      if (const auto to = bodyAside(world, from, dir)) return to;
+  return std::nullopt;
 }
 
 }  // namespace corca

@@ -283,6 +283,33 @@ TEST(CorcaScenario, AgentParkedInFrontOfAHeldUpNeighbourYields) {
   EXPECT_TRUE(stay.waypoint.isApprox(parked.goal));
 }
 
+// Its goal in a room's corner, taken by a neighbour on its way out that this agent stands in the
+// way of: the agent steps off the neighbour's line instead of pressing it into the corner (room,
+// 50 agents: neither moved again). Not for a neighbour waiting there, which the agent's push moves.
+TEST(CorcaScenario, AgentNearItsGoalStepsAsideForTheNeighbourLeavingIt) {
+  const Grid grid = test::gridFromRows({"@@@@@@@", "@.....@", "@.....@", "@.....@", "@@@@@@@"});
+  const auto world = corcaWorld(grid);
+  const Vec2 goal = grid.centre({1, 1});
+  const Vec2 position = goal + Vec2(0.47, 0.47);
+  Agent agent(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
+  AgentState taker = movingNeighbour(goal - Vec2(0.1, 0.1), grid.centre({1, 3}), Vec2(0.05, 1.0));
+  Inbox inbox;
+  inbox.states = {&taker};
+  const Decision d = agent.decide(*world, 0, SelfState{position, Vec2::Zero()}, inbox);
+  EXPECT_GT(d.waypoint.x(), position.x() + 0.5);  // across the taker's line, away from it
+  EXPECT_NEAR(d.waypoint.y(), position.y(), 0.1);
+  EXPECT_GT(d.preferredVelocity.x(), 0.5);
+
+  taker.mode = AgentMode::kDrift;
+  const Decision stay = agent.decide(*world, 1, SelfState{position, Vec2::Zero()}, inbox);
+  EXPECT_TRUE(stay.waypoint.isApprox(goal));
+
+  taker.mode = AgentMode::kOrca;
+  taker.position = goal + Vec2(0.0, 1.2);  // off the goal: nothing to make way for
+  const Decision on = agent.decide(*world, 2, SelfState{position, Vec2::Zero()}, inbox);
+  EXPECT_TRUE(on.waypoint.isApprox(goal));
+}
+
 TEST(CorcaScenario, PlainOrcaDoesNotYield) {
   const Grid grid = test::gridFromRows(std::vector<std::string>(7, std::string(7, '.')));
   Params params;

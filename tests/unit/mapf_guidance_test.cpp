@@ -6,6 +6,8 @@
 
 #include "common/planning/grid_search.h"
 #include "common/planning/mapf/guidance_planner.h"
+#include "common/planning/string_pull.h"
+#include "common/planning/theta_star.h"
 #include "io/map_files.h"
 #include "tests/unit/test_grids.h"
 
@@ -199,6 +201,40 @@ TEST(MapfGuidance, LnsNeverWorsensLacamAcrossSeeds) {
     EXPECT_LE(lns.sumOfCosts, base.sumOfCosts) << "seed " << seed;
     EXPECT_LE(lns.lnsIterationsRun, 200);
   }
+}
+
+double pulledLength(const Grid& grid, const std::vector<Cell>& path) {
+  const std::vector<Vec2> legs = stringPull(grid, path, 0.4);
+  double length = 0.0;
+  for (std::size_t k = 1; k < legs.size(); ++k) length += (legs[k] - legs[k - 1]).norm();
+  return length;
+}
+
+// What the shapes are for: string-pulled guidance about as short as each agent's Theta* path.
+// Without them LaCAM's and LNS's tie-breaks leave Ls around obstacles, and the pulled legs come
+// out 10-15% longer on this map.
+TEST(MapfGuidance, ShapedPathsPullIntoLegsNearlyAsShortAsThetaStar) {
+  const Benchmark b = loadBenchmark("random-64-64-10.map", "random-64-64-10-random-5.scen", 50);
+  double anyAngle = 0.0;
+  for (std::size_t i = 0; i < b.starts.size(); ++i) {
+    const auto path =
+        thetaStarPath(b.grid, b.grid.centre(b.starts[i]), b.grid.centre(b.goals[i]), 0.4);
+    ASSERT_TRUE(path.has_value());
+    for (std::size_t k = 1; k < path->size(); ++k) anyAngle += ((*path)[k] - (*path)[k - 1]).norm();
+  }
+  const auto pulledTotal = [&](const GuidanceResult& r) {
+    double total = 0.0;
+    for (const auto& p : r.paths) total += pulledLength(b.grid, p);
+    return total;
+  };
+  const GuidanceResult plain = planGuidance(b.grid, b.starts, b.goals, GuidanceOptions{});
+  GuidanceOptions options;
+  options.shapeRadius = 0.4;
+  const GuidanceResult shaped = planGuidance(b.grid, b.starts, b.goals, options);
+  expectValidSolution(b.grid, b.starts, b.goals, shaped);
+  EXPECT_GT(pulledTotal(plain) / anyAngle, 1.08);
+  EXPECT_LT(pulledTotal(shaped) / anyAngle, 1.03);
+  EXPECT_LE(shaped.sumOfCosts, plain.sumOfCosts + 5);
 }
 
 }  // namespace

@@ -128,6 +128,40 @@ TEST(ThetaStar, RandomMapsGiveVisibleLegsNoLongerThanGridPaths) {
   EXPECT_GT(found, 20);
 }
 
+// Lazy Theta* tests line of sight once per expanded cell; its legs must still all be visible,
+// and on these maps it is never more than a few percent longer than Theta*.
+TEST(ThetaStar, LazySightTestsGiveVisibleLegsAboutAsShort) {
+  std::mt19937 rng(7);
+  int compared = 0;
+  double eagerTotal = 0.0;
+  double lazyTotal = 0.0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double radius = trial % 3 == 0 ? 0.5 : 0.4;
+    const Grid grid = randomGrid(rng, 24, 16, 0.2);
+    std::uniform_int_distribution<int> ux(0, grid.width() - 1);
+    std::uniform_int_distribution<int> uy(0, grid.height() - 1);
+    const Cell startCell{ux(rng), uy(rng)};
+    const Cell goalCell{ux(rng), uy(rng)};
+    if (grid.blocked(startCell) || grid.blocked(goalCell) || startCell == goalCell) continue;
+    const Vec2 from = grid.centre(startCell);
+    const Vec2 to = grid.centre(goalCell);
+    const auto eager = thetaStarPath(grid, from, to, radius);
+    const auto lazy = thetaStarPath(grid, from, to, radius, SightTests::kLazy);
+    ASSERT_EQ(eager.has_value(), lazy.has_value()) << "trial " << trial;
+    if (!lazy) continue;
+    ++compared;
+    for (std::size_t i = 1; i < lazy->size(); ++i) {
+      EXPECT_TRUE(lineOfSight(grid, (*lazy)[i - 1], (*lazy)[i], radius))
+          << "trial " << trial << " leg " << i;
+    }
+    EXPECT_LE(pathLength(*lazy), eightConnectedLength(grid, startCell, goalCell) + 1e-9);
+    eagerTotal += pathLength(*eager);
+    lazyTotal += pathLength(*lazy);
+  }
+  EXPECT_GT(compared, 20);
+  EXPECT_LT(lazyTotal, 1.02 * eagerTotal);
+}
+
 TEST(ThetaStar, UnreachableOrBlockedGoalGivesNothing) {
   const Grid grid = gridFromRows({
       "...@...",

@@ -8,6 +8,7 @@
 #include "common/planning/mapf/lacam.h"
 #include "common/planning/mapf/lns.h"
 #include "common/planning/mapf/mapf_graph.h"
+#include "common/planning/mapf/path_shape.h"
 
 namespace corca {
 namespace {
@@ -118,7 +119,10 @@ GuidanceResult planGuidance(const Grid& grid, const std::vector<Cell>& starts,
   lns.maxExpansions = scaled > cap - base ? cap : base + scaled;
   // A different stream from LaCAM's, still fixed by the one seed.
   lns.seed = options.seed ^ 0x6a09e667f3bcc909ULL;
-  result.lnsIterationsRun = mapf::improveByLns(graph, dist, paths, lns).iterations;
+  const std::vector<std::vector<Vec2>> shapes =
+      options.shapeRadius > 0.0 ? mapf::anyAngleShapes(grid, starts, goals, options.shapeRadius)
+                                : std::vector<std::vector<Vec2>>{};
+  result.lnsIterationsRun = mapf::improveByLns(graph, dist, paths, lns, shapes).iterations;
 
   result.solved = true;
   result.paths.resize(paths.size());

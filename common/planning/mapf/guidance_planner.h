@@ -29,6 +29,10 @@ struct GuidanceOptions {
   std::int64_t lnsExpansions = 1000000;
   std::int64_t lnsExpansionsPerAgent = 2500;
   std::uint64_t seed = 1;
+  // Line-of-sight radius of the any-angle shapes that the paths take among equally good ones
+  // (path_shape.h); 0 leaves the shape to the search's fixed tie-breaks. The -MAPF fallback
+  // does so: its agents move cell by cell, so a path's form costs them nothing.
+  double shapeRadius = 0.0;
 };
 
 struct GuidanceResult {

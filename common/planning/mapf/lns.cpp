@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <numeric>
+#include <span>
 
 #include "common/planning/mapf/lns_neighbourhood.h"
 #include "common/planning/mapf/reservation_table.h"
@@ -26,11 +27,12 @@ std::int64_t cost(const std::vector<int>& path) {
 class Lns {
  public:
   Lns(const MapfGraph& graph, const DistanceTables& dist, std::vector<std::vector<int>>& paths,
-      const LnsOptions& options)
+      const LnsOptions& options, const std::vector<std::vector<Vec2>>& shapes)
       : graph_(graph),
         dist_(dist),
         paths_(paths),
         options_(options),
+        shapes_(shapes),
         table_(graph.cellCount()),
         sipp_(graph),
         picker_(graph, dist, static_cast<int>(paths.size())),
@@ -46,11 +48,21 @@ class Lns {
 
  private:
   bool replan(const std::vector<int>& agents);
+  void reshape();
+  // Gives up after this many expansions, so one hopeless search cannot eat the budget of many.
+  static std::int64_t searchBudget(std::int64_t maxArrival) {
+    return std::max(kMinSearchExpansions, kSearchExpansionsPerStep * (maxArrival + 1));
+  }
+  std::span<const Vec2> shapeOf(int agent) const {
+    const auto i = static_cast<std::size_t>(agent);
+    return i < shapes_.size() ? std::span<const Vec2>(shapes_[i]) : std::span<const Vec2>();
+  }
 
   const MapfGraph& graph_;
   const DistanceTables& dist_;
   std::vector<std::vector<int>>& paths_;
   const LnsOptions& options_;
+  const std::vector<std::vector<Vec2>>& shapes_;
   ReservationTable table_;
   Sipp sipp_;
   NeighbourhoodPicker picker_;
@@ -80,7 +92,26 @@ LnsStats Lns::run() {
     delay -= before - after;
     ++stats_.accepted;
   }
+  if (!shapes_.empty()) reshape();
   return stats_;
+}
+
+// One agent at a time against everyone else, allowed its current arrival: the search finds that
+// arrival or an earlier one, so the sum of costs never grows and the solution stays conflict-free.
+void Lns::reshape() {
+  for (std::size_t i = 0; i < paths_.size(); ++i) {
+    const int a = static_cast<int>(i);
+    table_.remove(a, paths_[i]);
+    const std::int64_t arrival = cost(paths_[i]);
+    SippResult found = sipp_.plan(table_, dist_.table(a), paths_[i].front(), paths_[i].back(),
+                                  static_cast<int>(arrival), searchBudget(arrival), shapeOf(a));
+    stats_.expansions += found.expansions;
+    if (found.found && found.path != paths_[i]) {
+      paths_[i] = std::move(found.path);
+      ++stats_.reshaped;
+    }
+    table_.add(a, paths_[i]);
+  }
 }
 
 // Replans `agents` in a random order, each against everyone else; keeps the new paths only when
@@ -109,10 +140,9 @@ bool Lns::replan(const std::vector<int>& agents) {
       ok = false;
       break;
     }
-    const std::int64_t perSearch =
-        std::max(kMinSearchExpansions, kSearchExpansionsPerStep * (maxArrival + 1));
     SippResult found = sipp_.plan(table_, dist_.table(a), paths_[i].front(), paths_[i].back(),
-                                  static_cast<int>(maxArrival), std::min(left, perSearch));
+                                  static_cast<int>(maxArrival),
+                                  std::min(left, searchBudget(maxArrival)), shapeOf(a));
     stats_.expansions += found.expansions;
     if (!found.found) {
       ok = false;
@@ -139,8 +169,9 @@ bool Lns::replan(const std::vector<int>& agents) {
 }  // namespace
 
 LnsStats improveByLns(const MapfGraph& graph, const DistanceTables& dist,
-                      std::vector<std::vector<int>>& paths, const LnsOptions& options) {
-  Lns lns(graph, dist, paths, options);
+                      std::vector<std::vector<int>>& paths, const LnsOptions& options,
+                      const std::vector<std::vector<Vec2>>& shapes) {
+  Lns lns(graph, dist, paths, options, shapes);
   return lns.run();
 }
 

@@ -2,19 +2,34 @@
 
 #include <algorithm>
 
+#include "common/planning/mapf/path_shape.h"
+
 namespace corca::mapf {
 namespace {
 
 // Heap order: true when `a` is expanded after `b`. Nearer the goal first on equal f dives along
 // one path, and heads for the goal across the plateau f = earliestPark where waiting for others
-// to pass the goal makes many states equally good; the node index settles the rest.
+// to pass the goal makes many states equally good. Among states as near, the one nearest the
+// shape goes first, so the dive follows it; the node index settles the rest.
 bool expandsLater(const auto& a, const auto& b) {
   if (a.f != b.f) return a.f > b.f;
   if (a.h != b.h) return a.h > b.h;
+  if (a.offset != b.offset) return a.offset > b.offset;
   return a.node > b.node;
 }
 
 }  // namespace
+
+double Sipp::offset(int v) {
+  if (shape_.empty()) return 0.0;
+  const auto i = static_cast<std::size_t>(v);
+  if (offsetSearch_[i] != search_) {
+    const Grid& grid = graph_.grid();
+    offsets_[i] = offsetFromShape(shape_, grid.centre(grid.cellOf(v)));
+    offsetSearch_[i] = search_;
+  }
+  return offsets_[i];
+}
 
 void Sipp::reach(int vertex, int arrival, int intervalEnd, int parent, int f, int h) {
   const std::int64_t key = static_cast<std::int64_t>(intervalEnd) * graph_.cellCount() +
@@ -26,13 +41,19 @@ void Sipp::reach(int vertex, int arrival, int intervalEnd, int parent, int f, in
     known = id;  // an earlier arrival in the same interval dominates: it can wait for the later
   }
   nodes_.push_back({vertex, arrival, intervalEnd, parent, false});
-  open_.push_back({f, h, id});
+  open_.push_back({f, h, offset(vertex), id});
   std::push_heap(open_.begin(), open_.end(), expandsLater<OpenEntry, OpenEntry>);
 }
 
 SippResult Sipp::plan(const ReservationTable& table, const std::vector<int>& dist, int start,
-                      int goal, int maxArrival, std::int64_t maxExpansions) {
+                      int goal, int maxArrival, std::int64_t maxExpansions,
+                      std::span<const Vec2> shape) {
   SippResult result;
+  shape_ = shape;
+  if (++search_ == 0) {  // wrapped: no stamp may look current
+    std::fill(offsetSearch_.begin(), offsetSearch_.end(), 0U);
+    search_ = 1;
+  }
   nodes_.clear();
   open_.clear();
   best_.clear();

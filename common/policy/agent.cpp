@@ -260,6 +260,14 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
     if (yieldTo) d.waypoint = *yieldTo;
     d.preferredVelocity =
         towards(world, self.position, d.waypoint, waypoints_.onFinalLeg() && !yieldTo);
+    if (!yieldTo && !parked && behaviour_.yieldAtGoal) {
+      if (const AgentState* ahead = aheadAtSharedWaypoint(world, self.position)) {
+        const Vec2 away = self.position - ahead->position;
+        const double apart = away.norm();
+        d.preferredVelocity =
+            apart > 0.0 ? Vec2(away * (0.5 * world.params.maxSpeed / apart)) : Vec2::Zero();
+      }
+    }
     d.mode = parked ? AgentMode::kParked : AgentMode::kOrca;
   }
   d.velocity =

@@ -90,6 +90,8 @@ class Agent {
   std::optional<Vec2> offTheirLine(const StaticWorld& world, const Vec2& position,
                                    const AgentState& s) const;
   std::optional<Vec2> clearOfGoalTaker(const StaticWorld& world, const Vec2& position) const;
+  // The neighbour nearer to this agent's waypoint that it must give way to there, if any.
+  const AgentState* aheadAtSharedWaypoint(const StaticWorld& world, const Vec2& position) const;
   std::optional<Vec2> aheadOfEntrant(const StaticWorld& world, const Vec2& position) const;
   // Finds, once, whether the goal is at a corridor's mouth (intoMouth_).
   void noteGoalAtMouth(const StaticWorld& world);

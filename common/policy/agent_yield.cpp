@@ -97,6 +97,27 @@ std::optional<Vec2> Agent::clearOfGoalTaker(const StaticWorld& world, const Vec2
   return std::nullopt;
 }
 
+// Pressed against a neighbour on its way to the same waypoint and farther from it: the agent
+// backs away from that one and lets it pass first. Waypoints are cell centres, so agents whose
+// legs meet at one pinch between obstacles share it exactly; each then held the other off it by
+// ORCA's reciprocal avoidance, for good (random, 100 agents, instances 7 and 12). Holding still
+// was not enough where the nearer one had to come closer still to see its next waypoint: the
+// one giving way stood in its way (instance 10).
+const AgentState* Agent::aheadAtSharedWaypoint(const StaticWorld& world,
+                                               const Vec2& position) const {
+  const Vec2 target = waypoints_.current();
+  const double body = 2.0 * world.params.velocityRadius();
+  const double reach = body + 0.1;
+  const double mine = absSq(target - position);
+  for (const auto& [d, s] : ranked_) {
+    if (d >= reach * reach) break;  // nearest first
+    if (s->mode != AgentMode::kOrca || absSq(s->waypoint - target) > 1e-12) continue;
+    const double theirs = absSq(target - s->position);
+    if (theirs < mine || (theirs == mine && s->id < id_)) return s;
+  }
+  return nullptr;
+}
+
 // Pushed back into the corridor it passed last, on its way to a goal at that corridor's mouth,
 // with an agent on the move coming in through that mouth: it goes out the way it came, ahead of
 // that agent, and passes the corridor again by a claim (CorridorTracker's retrace). Heading back

@@ -310,6 +310,34 @@ TEST(CorcaScenario, AgentNearItsGoalStepsAsideForTheNeighbourLeavingIt) {
   EXPECT_TRUE(on.waypoint.isApprox(goal));
 }
 
+// Two agents pressed together on their way to the same waypoint: the one farther from it backs
+// away and lets the other reach it; ORCA's reciprocal avoidance alone held both off it for good.
+TEST(CorcaScenario, FartherOfTwoAgentsSharingAWaypointBacksAway) {
+  const Grid grid = test::gridFromRows(std::vector<std::string>(7, std::string(7, '.')));
+  const auto world = corcaWorld(grid);
+  const Vec2 shared = grid.centre({3, 3});
+  const Vec2 goal = grid.centre({3, 6});
+  const Vec2 position = shared + Vec2(0.6, 0.0);
+  Agent agent(0, goal, AgentPlan{{grid.centre({6, 3}), shared, goal}, {}, {}},
+              behaviourOf(Algorithm::kCorca));
+  AgentState nearer = movingNeighbour(shared - Vec2(0.2, 0.0), shared, Vec2(1.0, 0.0));
+  Inbox inbox;
+  inbox.states = {&nearer};
+  const Decision d = agent.decide(*world, 0, SelfState{position, Vec2::Zero()}, inbox);
+  EXPECT_TRUE(d.waypoint.isApprox(shared));
+  EXPECT_GT(d.preferredVelocity.x(), 0.4);  // away from the nearer one, not towards the waypoint
+  EXPECT_NEAR(d.preferredVelocity.norm(), 0.5 * world->params.maxSpeed, 1e-9);
+
+  nearer.position = shared + Vec2(1.3, 0.3);  // behind this agent now: it goes first
+  const Decision first = agent.decide(*world, 1, SelfState{position, Vec2::Zero()}, inbox);
+  EXPECT_LT(first.preferredVelocity.x(), -0.5);
+
+  nearer.position = shared - Vec2(0.2, 0.0);
+  nearer.waypoint = grid.centre({0, 0});  // another way: nothing to give way for
+  const Decision own = agent.decide(*world, 2, SelfState{position, Vec2::Zero()}, inbox);
+  EXPECT_LT(own.preferredVelocity.x(), -0.5);
+}
+
 TEST(CorcaScenario, PlainOrcaDoesNotYield) {
   const Grid grid = test::gridFromRows(std::vector<std::string>(7, std::string(7, '.')));
   Params params;

@@ -1,7 +1,7 @@
 // The shape of guidance paths (paper, Pre-Processing: waypoints by string pulling). A 4-connected
 // MAPF path has many equally short forms between the same cells, an L as well as a staircase
 // along the diagonal, and string pulling (string_pull.h) can only cut a form down to the corners
-// it passes: from an L around obstacles, legs about 10% longer than ORCA*'s Theta* paths on
+// it passes: from Ls around obstacles, legs 11-15% longer than ORCA*'s Theta* paths on
 // random-64-64-10. Among equally good moves, the planner therefore prefers the cells nearest each
 // agent's any-angle path, which pulls into legs within a few percent of it.
 #pragma once

@@ -105,9 +105,8 @@ std::optional<std::vector<Vec2>> thetaStarPath(const Grid& grid, const Vec2& sta
       if (!stepFrom(o, nb)) continue;
       const int ni = grid.index(nb);
       if (closed[ni] != 0) continue;
-      if (lazy) {
-        relax(ni, up, g[up] + centreDistance(upCell, nb, s));
-      } else if (visible(upCell, nb)) {
+      // Lazy: the shortcut is assumed here and tested when nb is expanded.
+      if (lazy || visible(upCell, nb)) {
         relax(ni, up, g[up] + centreDistance(upCell, nb, s));
       } else if (up != top.cell && visible(c, nb)) {
         // The grid move itself is checked too (at the start it just was): with a radius above

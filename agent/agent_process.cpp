@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "common/engine/agent_block.h"
-#include "common/protocol/audience.h"
+#include "common/engine/audience.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
@@ -245,7 +245,7 @@ class AgentProcess {
     for (std::size_t i = 0; i + 1 < p.size(); i += 2) lastPositions_.emplace_back(p[i], p[i + 1]);
   }
 
-  // Who must hear the block's current states and tokens (common/protocol/audience.h).
+  // Who must hear the block's current states and tokens (common/engine/audience.h).
   AgentSet addressed() const {
     AgentSet audience(fleet_.tasks.size());
     const auto& decisions = block_->lastDecisions();

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "common/engine/static_world.h"
 #include "common/map/scenario.h"
 #include "common/plan/fleet_plan.h"
+#include "common/world/static_world.h"
 #include "idl/corca_messages.h"
 #include "io/proto/plan.pb.h"
 

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "common/engine/run_monitor.h"
-#include "common/engine/static_world.h"
 #include "common/map/scenario.h"
 #include "common/plan/fleet_plan.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/messages.h"
+#include "common/world/static_world.h"
 #include "io/proto/record.pb.h"
 
 namespace corca::io {

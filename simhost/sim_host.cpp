@@ -15,9 +15,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/config/behaviour.h"
+#include "common/engine/audience.h"
 #include "common/engine/run_monitor.h"
-#include "common/policy/behaviour.h"
-#include "common/protocol/audience.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"

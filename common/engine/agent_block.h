@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "common/engine/local_bus.h"
-#include "common/engine/static_world.h"
 #include "common/map/scenario.h"
 #include "common/plan/fleet_plan.h"
 #include "common/policy/agent.h"
+#include "common/world/static_world.h"
 
 namespace corca {
 

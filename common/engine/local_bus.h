@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "common/engine/fallback_bus.h"
-#include "common/engine/static_world.h"
 #include "common/orca/neighbour_grid.h"
 #include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/messages.h"
+#include "common/world/static_world.h"
 
 namespace corca {
 

@@ -11,9 +11,9 @@
 #include "common/engine/agent_block.h"
 #include "common/engine/local_bus.h"
 #include "common/engine/run_monitor.h"
-#include "common/engine/static_world.h"
 #include "common/map/scenario.h"
 #include "common/plan/fleet_plan.h"
+#include "common/world/static_world.h"
 
 namespace corca {
 

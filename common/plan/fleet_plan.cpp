@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
+#include "common/config/behaviour.h"
 #include "common/map/input_error.h"
 #include "common/planning/path_revisits.h"
 #include "common/planning/string_pull.h"
 #include "common/planning/theta_star.h"
-#include "common/policy/behaviour.h"
 
 namespace corca {
 namespace {

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "common/corridors/dependency_groups.h"
-#include "common/engine/static_world.h"
 #include "common/map/scenario.h"
-#include "common/planning/mapf/guidance_planner.h"
-#include "common/policy/agent_plan.h"
+#include "common/mapf/guidance_planner.h"
+#include "common/plan/agent_plan.h"
+#include "common/world/static_world.h"
 
 namespace corca {
 

@@ -7,17 +7,17 @@
 #include <optional>
 #include <vector>
 
-#include "common/engine/static_world.h"
+#include "common/config/behaviour.h"
+#include "common/fallback/fallback_controller.h"
 #include "common/orca/compute_velocity.h"
-#include "common/policy/agent_plan.h"
-#include "common/policy/behaviour.h"
+#include "common/plan/agent_plan.h"
 #include "common/policy/corridor_tracker.h"
-#include "common/policy/fallback/fallback_controller.h"
 #include "common/policy/waypoint_follower.h"
 #include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/fallback_messages.h"
 #include "common/protocol/messages.h"
+#include "common/world/static_world.h"
 
 namespace corca {
 

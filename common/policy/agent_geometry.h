@@ -2,9 +2,9 @@
 // neighbour's line an agent is on, and whether there is room to step there.
 #pragma once
 
-#include "common/engine/static_world.h"
 #include "common/planning/line_of_sight.h"
 #include "common/protocol/messages.h"
+#include "common/world/static_world.h"
 
 namespace corca::agent_geometry {
 

@@ -10,12 +10,12 @@
 #include <optional>
 #include <vector>
 
-#include "common/engine/static_world.h"
 #include "common/orca/obstacle_segments.h"
-#include "common/policy/agent_plan.h"
+#include "common/plan/agent_plan.h"
 #include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/messages.h"
+#include "common/world/static_world.h"
 
 namespace corca {
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "common/engine/static_world.h"
+#include "common/world/static_world.h"
 
 namespace corca {
 

@@ -1,7 +1,7 @@
 // Unit tests of one agent's side of the -MAPF fallback (docs/fallback-protocol.md): trigger
 // conditions (parked agents excluded), group formation and meeting requests, the single leader's
 // solve, timeouts and re-trigger.
-#include "common/policy/fallback/fallback_controller.h"
+#include "common/fallback/fallback_controller.h"
 
 #include <gtest/gtest.h>
 

@@ -5,9 +5,9 @@
 #include <random>
 
 #include "common/engine/fallback_bus.h"
-#include "common/policy/fallback/fallback_window.h"
-#include "common/policy/fallback/plan_progress.h"
-#include "common/policy/fallback/start_assignment.h"
+#include "common/fallback/fallback_window.h"
+#include "common/fallback/plan_progress.h"
+#include "common/fallback/start_assignment.h"
 #include "tests/unit/test_grids.h"
 
 namespace corca {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "common/planning/mapf/conflicts.h"
+#include "common/mapf/conflicts.h"
 
 namespace corca {
 namespace {

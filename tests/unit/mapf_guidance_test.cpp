@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "common/mapf/guidance_planner.h"
 #include "common/planning/grid_search.h"
-#include "common/planning/mapf/guidance_planner.h"
 #include "common/planning/string_pull.h"
 #include "common/planning/theta_star.h"
 #include "io/map_files.h"

@@ -3,8 +3,8 @@
 #include <set>
 #include <vector>
 
-#include "common/planning/mapf/lacam.h"
-#include "common/planning/mapf/mapf_graph.h"
+#include "common/mapf/lacam.h"
+#include "common/mapf/mapf_graph.h"
 #include "tests/unit/test_grids.h"
 
 namespace corca::mapf {

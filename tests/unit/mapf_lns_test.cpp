@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include "common/planning/mapf/conflicts.h"
-#include "common/planning/mapf/lacam.h"
-#include "common/planning/mapf/lns.h"
-#include "common/planning/mapf/mapf_graph.h"
+#include "common/mapf/conflicts.h"
+#include "common/mapf/lacam.h"
+#include "common/mapf/lns.h"
+#include "common/mapf/mapf_graph.h"
 #include "common/random/splitmix64.h"
 #include "tests/unit/test_grids.h"
 

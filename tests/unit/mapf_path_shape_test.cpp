@@ -3,13 +3,13 @@
 #include <cstdlib>
 #include <vector>
 
-#include "common/planning/mapf/conflicts.h"
-#include "common/planning/mapf/lacam.h"
-#include "common/planning/mapf/lns.h"
-#include "common/planning/mapf/mapf_graph.h"
-#include "common/planning/mapf/path_shape.h"
-#include "common/planning/mapf/reservation_table.h"
-#include "common/planning/mapf/sipp.h"
+#include "common/mapf/conflicts.h"
+#include "common/mapf/lacam.h"
+#include "common/mapf/lns.h"
+#include "common/mapf/mapf_graph.h"
+#include "common/mapf/path_shape.h"
+#include "common/mapf/reservation_table.h"
+#include "common/mapf/sipp.h"
 #include "tests/unit/test_grids.h"
 
 namespace corca::mapf {

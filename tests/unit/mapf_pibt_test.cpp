@@ -4,9 +4,9 @@
 #include <set>
 #include <vector>
 
+#include "common/mapf/mapf_graph.h"
+#include "common/mapf/pibt.h"
 #include "common/planning/grid_search.h"
-#include "common/planning/mapf/mapf_graph.h"
-#include "common/planning/mapf/pibt.h"
 #include "tests/unit/test_grids.h"
 
 namespace corca::mapf {

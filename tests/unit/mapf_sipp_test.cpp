@@ -2,9 +2,9 @@
 
 #include <vector>
 
-#include "common/planning/mapf/mapf_graph.h"
-#include "common/planning/mapf/reservation_table.h"
-#include "common/planning/mapf/sipp.h"
+#include "common/mapf/mapf_graph.h"
+#include "common/mapf/reservation_table.h"
+#include "common/mapf/sipp.h"
 #include "tests/unit/test_grids.h"
 
 namespace corca::mapf {

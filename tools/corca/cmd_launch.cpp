@@ -16,7 +16,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "common/policy/behaviour.h"
+#include "common/config/behaviour.h"
 #include "dds/bus_flags.h"
 #include "io/config_io.h"
 #include "io/map_files.h"

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/engine/static_world.h"
 #include "common/protocol/fallback_messages.h"
+#include "common/world/static_world.h"
 
 namespace corca {
 

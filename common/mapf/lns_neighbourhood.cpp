@@ -1,4 +1,4 @@
-#include "common/planning/mapf/lns_neighbourhood.h"
+#include "common/mapf/lns_neighbourhood.h"
 
 #include <algorithm>
 #include <cstddef>

@@ -1,4 +1,4 @@
-#include "common/planning/mapf/lacam.h"
+#include "common/mapf/lacam.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -6,7 +6,7 @@
 #include <numeric>
 #include <unordered_map>
 
-#include "common/planning/mapf/pibt.h"
+#include "common/mapf/pibt.h"
 #include "common/random/splitmix64.h"
 
 namespace corca::mapf {

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "common/geometry/vec2.h"
-#include "common/planning/mapf/mapf_graph.h"
-#include "common/planning/mapf/reservation_table.h"
-#include "common/planning/mapf/state_map.h"
+#include "common/mapf/mapf_graph.h"
+#include "common/mapf/reservation_table.h"
+#include "common/mapf/state_map.h"
 
 namespace corca::mapf {
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "common/planning/mapf/mapf_graph.h"
+#include "common/mapf/mapf_graph.h"
 
 namespace corca::mapf {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/geometry/vec2.h"
-#include "common/planning/mapf/mapf_graph.h"
+#include "common/mapf/mapf_graph.h"
 
 namespace corca::mapf {
 

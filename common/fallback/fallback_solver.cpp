@@ -1,11 +1,11 @@
-#include "common/policy/fallback/fallback_solver.h"
+#include "common/fallback/fallback_solver.h"
 
 #include <algorithm>
 #include <set>
 
-#include "common/planning/mapf/guidance_planner.h"
-#include "common/policy/fallback/fallback_window.h"
-#include "common/policy/fallback/start_assignment.h"
+#include "common/fallback/fallback_window.h"
+#include "common/fallback/start_assignment.h"
+#include "common/mapf/guidance_planner.h"
 
 namespace corca {
 namespace {

@@ -1,14 +1,14 @@
-#include "common/planning/mapf/guidance_planner.h"
+#include "common/mapf/guidance_planner.h"
 
 #include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <set>
 
-#include "common/planning/mapf/lacam.h"
-#include "common/planning/mapf/lns.h"
-#include "common/planning/mapf/mapf_graph.h"
-#include "common/planning/mapf/path_shape.h"
+#include "common/mapf/lacam.h"
+#include "common/mapf/lns.h"
+#include "common/mapf/mapf_graph.h"
+#include "common/mapf/path_shape.h"
 
 namespace corca {
 namespace {

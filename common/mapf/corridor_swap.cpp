@@ -1,4 +1,4 @@
-#include "common/planning/mapf/corridor_swap.h"
+#include "common/mapf/corridor_swap.h"
 
 namespace corca::mapf {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/map/grid.h"
-#include "common/planning/mapf/conflicts.h"
+#include "common/mapf/conflicts.h"
 
 namespace corca {
 

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "common/planning/mapf/mapf_graph.h"
-#include "common/planning/mapf/reservation_table.h"
+#include "common/mapf/mapf_graph.h"
+#include "common/mapf/reservation_table.h"
 #include "common/random/splitmix64.h"
 
 namespace corca::mapf {

@@ -9,11 +9,11 @@
 #include <optional>
 #include <vector>
 
-#include "common/engine/static_world.h"
-#include "common/policy/fallback/plan_progress.h"
-#include "common/policy/fallback/stall_meter.h"
+#include "common/fallback/plan_progress.h"
+#include "common/fallback/stall_meter.h"
 #include "common/protocol/fallback_messages.h"
 #include "common/protocol/messages.h"
+#include "common/world/static_world.h"
 
 namespace corca {
 

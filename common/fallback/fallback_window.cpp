@@ -1,4 +1,4 @@
-#include "common/policy/fallback/fallback_window.h"
+#include "common/fallback/fallback_window.h"
 
 #include <algorithm>
 #include <cmath>

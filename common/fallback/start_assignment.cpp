@@ -1,4 +1,4 @@
-#include "common/policy/fallback/start_assignment.h"
+#include "common/fallback/start_assignment.h"
 
 #include <algorithm>
 #include <limits>

@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "common/planning/mapf/corridor_swap.h"
-#include "common/planning/mapf/mapf_graph.h"
+#include "common/mapf/corridor_swap.h"
+#include "common/mapf/mapf_graph.h"
 #include "common/random/splitmix64.h"
 
 namespace corca::mapf {

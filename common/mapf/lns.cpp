@@ -1,13 +1,13 @@
-#include "common/planning/mapf/lns.h"
+#include "common/mapf/lns.h"
 
 #include <algorithm>
 #include <cstddef>
 #include <numeric>
 #include <span>
 
-#include "common/planning/mapf/lns_neighbourhood.h"
-#include "common/planning/mapf/reservation_table.h"
-#include "common/planning/mapf/sipp.h"
+#include "common/mapf/lns_neighbourhood.h"
+#include "common/mapf/reservation_table.h"
+#include "common/mapf/sipp.h"
 #include "common/random/splitmix64.h"
 
 namespace corca::mapf {

@@ -1,4 +1,4 @@
-#include "common/planning/mapf/mapf_graph.h"
+#include "common/mapf/mapf_graph.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "common/planning/mapf/conflicts.h"
+#include "common/mapf/conflicts.h"
 
 #include <algorithm>
 #include <cstddef>

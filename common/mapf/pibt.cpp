@@ -1,4 +1,4 @@
-#include "common/planning/mapf/pibt.h"
+#include "common/mapf/pibt.h"
 
 #include <algorithm>
 #include <array>

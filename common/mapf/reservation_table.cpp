@@ -1,4 +1,4 @@
-#include "common/planning/mapf/reservation_table.h"
+#include "common/mapf/reservation_table.h"
 
 #include <algorithm>
 #include <cstddef>

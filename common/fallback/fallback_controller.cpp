@@ -1,8 +1,8 @@
-#include "common/policy/fallback/fallback_controller.h"
+#include "common/fallback/fallback_controller.h"
 
 #include <algorithm>
 
-#include "common/policy/fallback/fallback_solver.h"
+#include "common/fallback/fallback_solver.h"
 
 namespace corca {
 namespace {

@@ -1,8 +1,8 @@
-#include "common/planning/mapf/sipp.h"
+#include "common/mapf/sipp.h"
 
 #include <algorithm>
 
-#include "common/planning/mapf/path_shape.h"
+#include "common/mapf/path_shape.h"
 
 namespace corca::mapf {
 namespace {

@@ -1,8 +1,8 @@
-#include "common/protocol/audience.h"
+#include "common/engine/audience.h"
 
 #include <algorithm>
 
-#include "common/policy/behaviour.h"
+#include "common/config/behaviour.h"
 
 namespace corca {
 namespace {

@@ -1,4 +1,4 @@
-#include "common/policy/fallback/plan_progress.h"
+#include "common/fallback/plan_progress.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "common/planning/mapf/path_shape.h"
+#include "common/mapf/path_shape.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,6 +10,7 @@
 
 #include "common/engine/agent_block.h"
 #include "common/engine/audience.h"
+#include "common/membership/tick_follower.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
@@ -24,11 +25,30 @@ namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 
 using dds::blockName;
+using membership::TickFollower;
+using membership::TickView;
+
+// What the membership protocol reads of a tick: the layout, not the positions.
+TickView viewOf(const idl::Tick& tick) {
+  TickView view{tick.step(), tick.stop(), tick.process_first(), {}, tick.bundles_due()};
+  const auto& guids = tick.process_guid();
+  for (std::size_t at = 0; at + 12 <= guids.size(); at += 12) {
+    membership::PeerId peer;
+    std::copy(guids.begin() + static_cast<std::ptrdiff_t>(at),
+              guids.begin() + static_cast<std::ptrdiff_t>(at + 12), peer.begin());
+    view.hosts.push_back(peer);
+  }
+  return view;
+}
 
 class AgentProcess {
  public:
   AgentProcess(const AgentOptions& options, const std::atomic<bool>& stop)
-      : options_(options), stop_(stop), participant_(busOptions(options)) {
+      : options_(options),
+        stop_(stop),
+        participant_(busOptions(options)),
+        follower_(options.first, options.count, dds::peerOf(participant_.prefix()),
+                  options.process.bus.domain, options.process.waitSeconds) {
     setupReader_ = participant_.reader(dds::TopicKind::kSetup, wakeup_);
     tickReader_ = participant_.reader(dds::TopicKind::kTick, wakeup_);
     readyWriter_ = participant_.writer(dds::TopicKind::kReady);
@@ -38,11 +58,8 @@ class AgentProcess {
   int run() {
     obtainSetup();
     const auto agents = static_cast<std::int32_t>(fleet_.tasks.size());
-    if (options_.first + options_.count > agents) {
-      throw std::runtime_error(blockName(options_.first, options_.count) +
-                               ": not in the plan, which has " + std::to_string(agents) +
-                               " agents (0-" + std::to_string(agents - 1) + ")");
-    }
+    if (options_.first + options_.count > agents)
+      throw std::runtime_error(membership::notInPlanText(options_.first, options_.count, agents));
     inboxReader_ = participant_.inboxReader(options_.first, wakeup_);
     block_.emplace(fleet_.world, fleet_.tasks, fleet_.plan, options_.first, options_.count);
     block_->setSolveObserver(&solveTimer_);
@@ -116,44 +133,16 @@ class AgentProcess {
     if (!cache.empty()) dds::saveSetup(cache, setup);
   }
 
-  // Where the tick lists this block: its index, or -1.
-  int entryOf(const idl::Tick& tick) const {
-    for (std::size_t p = 0; p < tick.process_first().size(); ++p)
-      if (tick.process_first()[p] == options_.first) return static_cast<int>(p);
-    return -1;
-  }
-
-  // Whether the tick's entry `p` names this process's participant as the block's host.
-  bool hostedHere(const idl::Tick& tick, int p) const {
-    const auto& guids = tick.process_guid();
-    const std::size_t at = 12 * static_cast<std::size_t>(p);
-    if (p < 0 || guids.size() < at + 12) return false;
-    const auto me = participant_.prefix();
-    return std::equal(me.value, me.value + 12, guids.begin() + static_cast<std::ptrdiff_t>(at));
-  }
-
   // The first tick meant for this process: the run's first (step 0), or, for a process that
   // was restarted mid-run, the first that lists it as its block's host again. Until the sim
   // host takes it back, ticks name the process it replaces (or none, once that one is lost).
   std::optional<idl::Tick> awaitFirstTick() {
-    const auto deadline =
-        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+    follower_.beginWait(now());
     std::uint64_t seen = wakeup_.count();
-    bool running = false;
     while (!stop_) {
-      for (auto& [tick, info] : dds::takeAll<idl::Tick>(tickReader_)) {
-        if (tick.stop()) return tick;
-        if (hostedHere(tick, entryOf(tick))) return tick;
-        running = running || tick.step() > 0;
-      }
-      if (Clock::now() > deadline) {
-        const std::string block = blockName(options_.first, options_.count);
-        fail(running ? "the run is under way and the sim host has not taken " + block +
-                           " back (another process still hosts them: a duplicate, or one whose "
-                           "lease has not run out yet)"
-                     : "no tick for step 0 within the wait (no sim host on DDS domain " +
-                           std::to_string(options_.process.bus.domain) + "?)");
-      }
+      for (auto& [tick, info] : dds::takeAll<idl::Tick>(tickReader_))
+        if (follower_.startsAt(viewOf(tick))) return tick;
+      if (auto refusal = follower_.firstTickOverdue(now())) throw std::runtime_error(*refusal);
       seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
     }
     return std::nullopt;
@@ -177,39 +166,40 @@ class AgentProcess {
 
   // The tick for `step`; nullopt when interrupted.
   std::optional<idl::Tick> awaitTick(std::int64_t step) {
-    const auto deadline =
-        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+    follower_.beginWait(now());
     std::uint64_t seen = wakeup_.count();
-    bool hostSeen = false;
     while (!stop_) {
       for (auto& [tick, info] : dds::takeAll<idl::Tick>(tickReader_)) {
-        if (tick.stop() || tick.step() == step) return tick;
-        if (tick.step() > step)
-          fail("the sim host is ahead (tick " + std::to_string(tick.step()) + ", expected " +
-               std::to_string(step) + ")");
+        const TickView view = viewOf(tick);
+        switch (follower_.next(view, step)) {
+          case TickFollower::Next::kTake:
+            return tick;
+          case TickFollower::Next::kAhead:
+            throw std::runtime_error(follower_.aheadText(view, step));
+          case TickFollower::Next::kSkip:
+            break;
+        }
       }
       fdds::SubscriptionMatchedStatus matched;
       tickReader_->get_subscription_matched_status(matched);
-      if (matched.current_count > 0) hostSeen = true;
-      if (hostSeen && matched.current_count == 0) fail("the sim host vanished");
-      if (Clock::now() > deadline) {
-        fail(hostSeen ? "no tick for step " + std::to_string(step) + " within the wait"
-                      : "no sim host on DDS domain " + std::to_string(options_.process.bus.domain));
-      }
+      if (auto refusal = follower_.tickOverdue(now(), step, matched.current_count > 0))
+        throw std::runtime_error(*refusal);
       seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
     }
     return std::nullopt;
   }
 
+  // Seconds since the process started: the membership protocol's clock.
+  membership::Time now() const {
+    return std::chrono::duration<double>(Clock::now() - processStart_).count();
+  }
+
   // Waits until every bundle of the tick's step addressed to this block has arrived.
   bool gatherBundles(const idl::Tick& tick) {
-    const int entry = entryOf(tick);
-    if (entry < 0) fail("the sim host does not know this process");
-    if (!hostedHere(tick, entry))
-      fail("the sim host handed these agents to another process (a restart of this one?)");
-    const std::int32_t due = tick.bundles_due()[static_cast<std::size_t>(entry)];
-    const auto deadline =
-        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+    const TickFollower::Due expected = follower_.due(viewOf(tick));
+    if (expected.refusal) throw std::runtime_error(*expected.refusal);
+    const std::int32_t due = expected.count;
+    follower_.beginWait(now());
     std::uint64_t seen = wakeup_.count();
     auto& arrived = pending_[tick.step()];
     while (!stop_) {
@@ -217,9 +207,8 @@ class AgentProcess {
         if (bundle.step() >= tick.step()) pending_[bundle.step()].push_back(std::move(bundle));
       }
       if (static_cast<std::int32_t>(arrived.size()) >= due) return true;
-      if (Clock::now() > deadline)
-        fail("step " + std::to_string(tick.step()) + ": " + std::to_string(arrived.size()) +
-             " of " + std::to_string(due) + " neighbour bundles arrived within the wait");
+      if (auto refusal = follower_.bundlesOverdue(now(), tick.step(), arrived.size(), due))
+        throw std::runtime_error(*refusal);
       seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
     }
     return false;
@@ -304,6 +293,8 @@ class AgentProcess {
   const std::atomic<bool>& stop_;
   dds::Wakeup wakeup_;
   dds::Participant participant_;
+  TickFollower follower_;
+  Clock::time_point processStart_ = Clock::now();
   fdds::DataReader* setupReader_ = nullptr;
   fdds::DataReader* tickReader_ = nullptr;
   fdds::DataReader* inboxReader_ = nullptr;

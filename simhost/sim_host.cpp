@@ -1,6 +1,5 @@
 #include "simhost/sim_host.h"
 
-#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -18,6 +17,7 @@
 #include "common/config/behaviour.h"
 #include "common/engine/audience.h"
 #include "common/engine/run_monitor.h"
+#include "common/membership/run_membership.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
@@ -35,22 +35,18 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 using Prefix = eprosima::fastrtps::rtps::GuidPrefix_t;
+using membership::PeerId;
+using membership::RunMembership;
+using membership::StepActions;
+using membership::Verdict;
 
 using dds::idList;
 
-struct Process {
-  std::int32_t first = 0;
-  std::int32_t count = 0;
-  Prefix prefix;
-  std::int32_t pid = 0;
-  bool lost = false;
-};
-
-// A run ends early, not by the monitor's rules: a process vanished or stopped answering.
-struct Abort {
-  std::string reason;  // stop_reason
-  std::string detail;
-  std::vector<std::int32_t> lost;
+// A participant gone from discovery (gone) or found again, as Fast DDS reported it and when.
+struct PeerEvent {
+  PeerId peer;
+  bool gone = false;
+  membership::Time at = 0;
 };
 
 class SimHost {
@@ -64,11 +60,8 @@ class SimHost {
     readyWriter_ = participant_.writer(dds::TopicKind::kReady);
     participant_.onPeerChange([this](const Prefix& prefix, bool gone) {
       {
-        std::lock_guard lock(lostMutex_);
-        if (gone)
-          goneSince_.emplace(prefix, Clock::now());
-        else
-          goneSince_.erase(prefix);
+        std::lock_guard lock(peerMutex_);
+        peerEvents_.push_back({dds::peerOf(prefix), gone, now()});
       }
       wakeup_.notify();
     });
@@ -97,9 +90,9 @@ class SimHost {
     ready.pid(static_cast<std::int32_t>(::getpid()));
     readyWriter_->write(&ready);
     awaitProcesses();
-    spdlog::info("{} agents in {} processes; stepping", agents_, processes_.size());
+    spdlog::info("{} agents in {} processes; stepping", agents_, membership_->blocks().size());
 
-    std::optional<Abort> abort = collect(0);
+    std::optional<Verdict> abort = collect(0);
     if (!abort && !options_.recordPath.empty()) {
       record_.emplace(options_.recordPath,
                       io::recordHeader(fleet_.mapName, fleet_.scenName, *fleet_.world, fleet_.tasks,
@@ -124,7 +117,7 @@ class SimHost {
         encoder_.noteContacts(*monitor_);
         if (step % options_.recordEvery == 0 || monitor_->finished()) recordFrame(step);
       }
-      if (options_.tolerateLoss && allLiveArrived()) break;
+      if (membership_->onlyLostRemain(monitor_->atGoal())) break;
     }
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     return finish(step, wall, abort);
@@ -135,6 +128,11 @@ class SimHost {
     dds::BusOptions b = o.process.bus;
     b.name = "corca-simhost";
     return b;
+  }
+
+  // Seconds since the process started: the membership protocol's clock.
+  membership::Time now() const {
+    return std::chrono::duration<double>(Clock::now() - processStart_).count();
   }
 
   void awaitProcesses() {
@@ -148,80 +146,98 @@ class SimHost {
         roster.add(note, dds::writerPrefix(info));
       if (roster.agentsComplete()) break;
       if (Clock::now() > deadline)
-        throw std::runtime_error(dds::idList(roster.missing()) +
-                                 " never reported ready on DDS domain " +
-                                 std::to_string(options_.process.bus.domain));
+        throw std::runtime_error(
+            membership::neverReadyText(roster.missing(), options_.process.bus.domain));
       seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
     }
-    for (const dds::HostedBlock& b : roster.blocks())
-      processes_.push_back(Process{b.first, b.count, b.prefix, b.pid, false});
+    const double lease = options_.process.bus.leaseSeconds;
+    membership_.emplace(roster.blocks(), fleet_.runId,
+                        membership::Timing{lease / 2.0, options_.process.waitSeconds, "s"},
+                        options_.tolerateLoss);
   }
 
-  // Marks as lost the processes among `late` (their bundle of this step is missing) whose
-  // participant has been gone for half a lease without coming back: under load a live
-  // participant can miss its lease and be rediscovered at its next announcement, and one whose
-  // bundles still arrive is alive whatever discovery says. Returns an abort unless losses are
-  // tolerated.
-  std::optional<Abort> checkLosses(const std::vector<std::size_t>& late) {
-    const auto settle = std::chrono::duration<double>(options_.process.bus.leaseSeconds / 2.0);
-    std::vector<std::int32_t> lostNow;
+  // Hands what discovery reported since the last call to the membership protocol.
+  void feedPeerEvents() {
+    std::vector<PeerEvent> events;
     {
-      std::lock_guard lock(lostMutex_);
-      for (std::size_t index : late) {
-        Process& p = processes_[index];
-        const auto gone = goneSince_.find(p.prefix);
-        if (p.lost || gone == goneSince_.end() || Clock::now() - gone->second < settle) continue;
-        p.lost = true;
-        for (std::int32_t id = p.first; id < p.first + p.count; ++id) lostNow.push_back(id);
+      std::lock_guard lock(peerMutex_);
+      events.swap(peerEvents_);
+    }
+    for (const PeerEvent& e : events) {
+      if (e.gone)
+        membership_->peerGone(e.peer, e.at);
+      else
+        membership_->peerBack(e.peer);
+    }
+  }
+
+  // Ready notes seen mid-run: a restarted process announcing itself, or a stranger.
+  void feedReadyNotes() {
+    for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader_)) {
+      const std::string who = dds::blockName(note.first_agent(), note.agent_count()) + " (pid " +
+                              std::to_string(note.pid()) + ")";
+      switch (membership_->announce(dds::noteOf(note), dds::peerOf(dds::writerPrefix(info)))) {
+        case RunMembership::Announcement::kForeign:
+          spdlog::warn("ignoring {}: not a process of run {}", who, fleet_.runId);
+          break;
+        case RunMembership::Announcement::kCandidate:
+          spdlog::info("{} announced itself: a restart, or a duplicate", who);
+          break;
+        case RunMembership::Announcement::kRepeat:
+          break;
       }
     }
-    if (lostNow.empty()) return std::nullopt;
-    std::sort(lostNow.begin(), lostNow.end());
-    lost_.insert(lost_.end(), lostNow.begin(), lostNow.end());
-    std::sort(lost_.begin(), lost_.end());
-    spdlog::warn("lost {} (no news for {} s)", idList(lostNow), options_.process.bus.leaseSeconds);
-    if (options_.tolerateLoss) return std::nullopt;
-    return Abort{"agent_lost", idList(lostNow) + " vanished (DDS lease expired)", lost_};
+  }
+
+  // Carries out what the membership protocol decided for `step`.
+  void carryOut(StepActions& actions, std::int64_t step) {
+    for (const StepActions::Rejoin& r : actions.rejoined)
+      spdlog::warn("{} back (pid {}) at step {}", idList(r.ids), r.pid, step);
+    if (!actions.lostNow.empty())
+      spdlog::warn("lost {} (no news for {} s)", idList(actions.lostNow),
+                   options_.process.bus.leaseSeconds);
+    auto& got = inbox_[step];
+    for (const StepActions::Fill& fill : actions.fills) {
+      if (fill.kind == StepActions::Fill::Kind::kStranger)
+        got[fill.first] = std::move(strangers_.at(fill.first));
+      else
+        got[fill.first] = ghostBundle(*blockOf(fill.first), step);
+    }
+    for (const StepActions::Rejoin& r : actions.rejoined) strangers_.erase(r.ids.front());
+  }
+
+  const membership::Block* blockOf(std::int32_t first) const {
+    for (const membership::Block& b : membership_->blocks())
+      if (b.first == first) return &b;
+    return nullptr;
   }
 
   // Waits for the bundle of `step` from every live process.
-  std::optional<Abort> collect(std::int64_t step) {
-    const auto deadline =
-        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+  std::optional<Verdict> collect(std::int64_t step) {
+    membership_->beginStep(step, now());
     std::uint64_t seen = wakeup_.count();
     for (;;) {
       for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
-        if (bundle.step() < step) continue;
-        const Process* p = processOf(bundle.first_agent());
-        if (!p) continue;
-        const Prefix from = dds::writerPrefix(info);
-        if (p->prefix == from)
-          inbox_[bundle.step()][bundle.first_agent()] = std::move(bundle);
-        else
-          strangers_[bundle.first_agent()] = {from, std::move(bundle)};
-      }
-      admitRestarts(step);
-      auto& got = inbox_[step];
-      std::vector<std::size_t> late;
-      for (std::size_t i = 0; i < processes_.size(); ++i)
-        if (!processes_[i].lost && !got.count(processes_[i].first)) late.push_back(i);
-      if (auto abort = checkLosses(late)) return abort;
-      std::vector<std::int32_t> missing;
-      for (const Process& p : processes_) {
-        if (p.lost) {
-          if (!got.count(p.first)) got[p.first] = ghostBundle(p, step);
-          continue;
+        const std::int32_t first = bundle.first_agent();
+        switch (
+            membership_->bundleSeen(first, bundle.step(), dds::peerOf(dds::writerPrefix(info)))) {
+          case RunMembership::Fate::kHosted:
+            inbox_[bundle.step()][first] = std::move(bundle);
+            break;
+          case RunMembership::Fate::kStranger:
+            strangers_[first] = std::move(bundle);
+            break;
+          case RunMembership::Fate::kStale:
+          case RunMembership::Fate::kUnknown:
+            break;
         }
-        if (!got.count(p.first))
-          for (std::int32_t id = p.first; id < p.first + p.count; ++id) missing.push_back(id);
       }
-      if (missing.empty()) break;
-      if (stop_) return Abort{"interrupted", "the sim host was stopped", lost_};
-      if (Clock::now() > deadline)
-        return Abort{"agent_timeout",
-                     idList(missing) + " sent no state for step " + std::to_string(step) +
-                         " within " + fmt::format("{:g}", options_.process.waitSeconds) + " s",
-                     lost_};
+      feedReadyNotes();
+      feedPeerEvents();
+      StepActions actions = membership_->poll(now(), stop_);
+      carryOut(actions, step);
+      if (actions.abort) return actions.abort;
+      if (actions.complete) break;
       seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
     }
     tokens_.assign(agents_, std::nullopt);
@@ -244,73 +260,8 @@ class SimHost {
     return std::nullopt;
   }
 
-  // The process hosting the block that starts at `first` (processes_ is sorted by first).
-  Process* processOf(std::int32_t first) {
-    const auto at = std::lower_bound(processes_.begin(), processes_.end(), first,
-                                     [](const Process& p, std::int32_t f) { return p.first < f; });
-    return at != processes_.end() && at->first == first ? &*at : nullptr;
-  }
-
-  // A process restarted mid-run (its ready note comes from a new participant) takes over its
-  // block once the one it replaces is gone: lost, or its participant gone from discovery. Until
-  // then it may be a duplicate, and the ticks keep naming the old one. Taken back at step k > 0,
-  // it has none of step k's bundles, so its agents stand still for that step (a ghost bundle)
-  // and it steps with everyone from the tick of step k on; at step 0 its own first bundle counts.
-  void admitRestarts(std::int64_t step) {
-    for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader_)) {
-      if (note.first_agent() < 0) continue;
-      const Process* p = processOf(note.first_agent());
-      const std::string who = dds::blockName(note.first_agent(), note.agent_count()) + " (pid " +
-                              std::to_string(note.pid()) + ")";
-      if (note.run_id() != fleet_.runId || !p || p->count != note.agent_count()) {
-        spdlog::warn("ignoring {}: not a process of run {}", who, fleet_.runId);
-        continue;
-      }
-      const Prefix from = dds::writerPrefix(info);
-      if (p->prefix == from) continue;  // its note again
-      spdlog::info("{} announced itself: a restart, or a duplicate", who);
-      restarts_[note.first_agent()] = {from, note.pid()};
-    }
-    for (auto it = restarts_.begin(); it != restarts_.end();) {
-      Process& p = *processOf(it->first);
-      bool replaced = p.lost;
-      {
-        std::lock_guard lock(lostMutex_);
-        replaced = replaced || goneSince_.count(p.prefix) > 0;
-      }
-      if (!replaced) {
-        ++it;
-        continue;
-      }
-      p.prefix = it->second.first;
-      p.pid = it->second.second;
-      std::vector<std::int32_t> ids;
-      for (std::int32_t id = p.first; id < p.first + p.count; ++id) ids.push_back(id);
-      if (p.lost) {
-        p.lost = false;
-        std::erase_if(lost_,
-                      [&](std::int32_t id) { return id >= p.first && id < p.first + p.count; });
-      }
-      rejoined_.insert(rejoined_.end(), ids.begin(), ids.end());
-      spdlog::warn("{} back (pid {}) at step {}", idList(ids), p.pid, step);
-      // A bundle of this step already there (the old process's last, or a ghost for a lost one)
-      // has been delivered to the others and stands.
-      auto& got = inbox_[step];
-      if (!got.count(p.first)) {
-        const auto early = strangers_.find(p.first);
-        if (early != strangers_.end() && early->second.first == p.prefix &&
-            early->second.second.step() == step)
-          got[p.first] = std::move(early->second.second);
-        else if (step > 0)
-          got[p.first] = ghostBundle(p, step);
-      }
-      strangers_.erase(p.first);
-      it = restarts_.erase(it);
-    }
-  }
-
   // A lost process's agents stand where they were last seen, so the others keep stepping.
-  idl::StateBundle ghostBundle(const Process& p, std::int64_t step) {
+  idl::StateBundle ghostBundle(const membership::Block& p, std::int64_t step) {
     idl::StateBundle b;
     b.first_agent(p.first);
     b.step(step);
@@ -328,7 +279,7 @@ class SimHost {
     }
     audience.erase(p.first, p.count);
     b.audience(audience.words());
-    for (const Process& q : processes_)
+    for (const membership::Block& q : membership_->blocks())
       if (!q.lost && audience.intersects(q.first, q.count))
         participant_.inboxWriter(q.first)->write(&b);
     return b;
@@ -361,7 +312,7 @@ class SimHost {
         positions.push_back(static_cast<float>(s.position.x()));
         positions.push_back(static_cast<float>(s.position.y()));
       }
-      for (const Process& p : processes_) {
+      for (const membership::Block& p : membership_->blocks()) {
         if (p.lost) continue;
         std::int32_t due = 0;
         for (const auto& [first, bundle] : inbox_[step])
@@ -369,8 +320,7 @@ class SimHost {
         tick.process_first().push_back(p.first);
         tick.process_count().push_back(p.count);
         tick.bundles_due().push_back(due);
-        tick.process_guid().insert(tick.process_guid().end(), p.prefix.value,
-                                   p.prefix.value + p.prefix.size);
+        tick.process_guid().insert(tick.process_guid().end(), p.host.begin(), p.host.end());
       }
       inbox_.erase(inbox_.begin(), inbox_.lower_bound(step));
     }
@@ -396,18 +346,10 @@ class SimHost {
                                    behaviourOf(fleet_.world->params.algorithm).fallback));
   }
 
-  bool allLiveArrived() const {
-    if (lost_.empty()) return false;
-    const auto& atGoal = monitor_->atGoal();
-    for (std::size_t i = 0; i < agents_; ++i)
-      if (!atGoal[i] && !std::binary_search(lost_.begin(), lost_.end(), i)) return false;
-    return true;
-  }
-
-  int finish(std::int64_t step, double wall, const std::optional<Abort>& abort) {
-    std::string reason = abort ? abort->reason : stopReasonName(monitor_->stopReason());
-    if (!abort && options_.tolerateLoss && !lost_.empty() && allLiveArrived())
-      reason = "arrived_except_lost";
+  int finish(std::int64_t step, double wall, std::optional<Verdict> abort) {
+    const bool aborted = abort.has_value();
+    if (!abort) abort = membership_->onlyLostRemain(monitor_->atGoal());
+    const std::string reason = abort ? abort->reason : stopReasonName(monitor_->stopReason());
     publishTick(step, true, reason);
     // Transient-local data dies with its writer: let the agents see the stop first.
     tickWriter_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
@@ -417,7 +359,7 @@ class SimHost {
     if (fleet_.plan.guidance.used) *result.mutable_guidance() = io::toProto(fleet_.plan.guidance);
     result.set_wall_s(wall);
     result.set_step_ms_mean(step > 0 ? 1e3 * wall / static_cast<double>(step) : 0.0);
-    result.set_processes(static_cast<std::int32_t>(processes_.size()));
+    result.set_processes(static_cast<std::int32_t>(membership_->blocks().size()));
     if (behaviourOf(fleet_.world->params.algorithm).fallback) {
       std::int64_t calls = 0, members = 0, failed = 0;
       double solveMs = 0.0;
@@ -435,19 +377,18 @@ class SimHost {
     }
     result.set_startup_s(startupSeconds_);
     result.set_corridor_conflicts(corridorConflicts_);
-    for (std::int32_t id : lost_) result.add_lost_agents(id);
-    std::sort(rejoined_.begin(), rejoined_.end());
-    for (std::int32_t id : rejoined_) result.add_rejoined_agents(id);
-    if (abort || reason == "arrived_except_lost") {
-      result.set_stop_reason(reason);
+    for (std::int32_t id : membership_->lost()) result.add_lost_agents(id);
+    for (std::int32_t id : membership_->rejoined()) result.add_rejoined_agents(id);
+    if (abort) {
+      result.set_stop_reason(abort->reason);
       result.set_success(false);
-      result.set_stop_detail(abort ? abort->detail : idList(lost_) + " lost; the rest arrived");
+      result.set_stop_detail(abort->detail);
     }
     const std::string line = io::toJson(result);
     std::cout << line << "\n" << std::flush;
     if (!options_.resultPath.empty()) io::writeTextFile(options_.resultPath, line + "\n");
-    const int code = abort ? dds::kExitRuntime : dds::kExitOk;
-    if (abort) std::cerr << "corca-simhost: error: " << abort->detail << "\n";
+    const int code = aborted ? dds::kExitRuntime : dds::kExitOk;
+    if (aborted) std::cerr << "corca-simhost: error: " << abort->detail << "\n";
     if (record_) record_.reset();  // flushed and closed before leaving
     if (dds::canLeaveNow(options_.process.bus.transport)) dds::leaveNow(code);
     return code;
@@ -466,7 +407,7 @@ class SimHost {
   std::size_t agents_ = 0;
   std::optional<RunMonitor> monitor_;
   std::optional<AddressBook> book_;
-  std::vector<Process> processes_;
+  std::optional<RunMembership> membership_;           // from the moment everyone is ready
   std::vector<AgentState> states_;                    // latest state of every agent
   std::vector<std::optional<CorridorToken>> tokens_;  // and the token it sent with it
   std::vector<std::uint8_t> phases_;  // -MAPF: each agent's fallback phase, for the record
@@ -478,14 +419,10 @@ class SimHost {
   std::map<std::int64_t, std::map<std::int32_t, idl::StateBundle>> inbox_;
   std::vector<Vec2> positions_;
   std::vector<Vec2> velocities_;
-  std::mutex lostMutex_;
-  std::map<Prefix, Clock::time_point> goneSince_;  // participants gone and not back
-  std::vector<std::int32_t> lost_;
-  std::vector<std::int32_t> rejoined_;  // once per restart of their process
-  // Restarted processes waiting to take over their block: first agent -> participant, pid.
-  std::map<std::int32_t, std::pair<Prefix, std::int32_t>> restarts_;
+  std::mutex peerMutex_;
+  std::vector<PeerEvent> peerEvents_;  // from Fast DDS's thread, not yet fed
   // The latest bundle per block from a participant that does not host it (yet).
-  std::map<std::int32_t, std::pair<Prefix, idl::StateBundle>> strangers_;
+  std::map<std::int32_t, idl::StateBundle> strangers_;
   std::int32_t corridorConflicts_ = 0;
   Clock::time_point processStart_ = Clock::now();
   double startupSeconds_ = 0.0;

@@ -71,8 +71,7 @@ TEST(Loss, KilledAgentEndsTheRunAsAgentLost) {
   ASSERT_TRUE(run.result) << run.launch.out << run.launch.err;
   EXPECT_EQ(run.result->stop_reason(), "agent_lost");
   EXPECT_FALSE(run.result->success());
-  EXPECT_NE(run.result->stop_detail().find("agent 3"), std::string::npos)
-      << run.result->stop_detail();
+  EXPECT_EQ(run.result->stop_detail(), "agent 3 vanished (DDS lease expired)");
   ASSERT_EQ(run.result->lost_agents_size(), 1);
   EXPECT_EQ(run.result->lost_agents(0), 3);
   EXPECT_LT(run.result->steps(), 600);  // ended by the loss, not by the step limit

@@ -131,7 +131,11 @@ TEST(Restart, SecondProcessForHostedAgentsIsRefused) {
              bus(kDomain, 3)),
       dir / "duplicate.out", dir / "duplicate.err");
   EXPECT_EQ(duplicate.exitCode(), 4) << duplicate.stderr_text();
-  EXPECT_NE(duplicate.stderr_text().find("has not taken agent 3 back"), std::string::npos)
+  EXPECT_NE(duplicate.stderr_text().find(
+                "error: agent 3: the run is under way and the sim host has not taken agent 3 back "
+                "(another process still hosts them: a duplicate, or one whose lease has not run "
+                "out yet)"),
+            std::string::npos)
       << duplicate.stderr_text();
   // The run itself is undisturbed.
   const auto result = fleet.result();

@@ -1,6 +1,8 @@
 // A fleet that cannot start says why, in one line, and exits: no coordinator, a missing agent,
 // an agent hosted twice, an agent the plan does not have, a plan for another map, bad input to
-// `corca launch`. No hang: every process here ends by itself within its --wait-s.
+// `corca launch`. No hang: every process here ends by itself within its --wait-s. The roster's
+// rules themselves are unit-tested (tests/unit/membership_*_test.cpp); each refusal here asserts
+// the same text and exit code once through the real processes.
 #include <gtest/gtest.h>
 
 #include "dds_process.h"
@@ -81,34 +83,41 @@ TEST(StartupErrors, MissingAgentIsNamed) {
   expectOneErrorLine(sErr, "corca-simhost");
   // "agent 1", not "agents 0-2" nor "agent 1, 2": exactly the one that never came.
   EXPECT_NE(cErr.find("error: agent 1 did not acknowledge"), std::string::npos) << cErr;
-  EXPECT_NE(sErr.find("error: agent 1 never reported ready"), std::string::npos) << sErr;
+  EXPECT_NE(sErr.find("error: agent 1 never reported ready on DDS domain 178"), std::string::npos)
+      << sErr;
   // The agents that came end too (no tick ever comes), non-zero, without hanging.
   EXPECT_NE(a0.exitCode(), 0);
   EXPECT_NE(a2.exitCode(), 0);
   EXPECT_TRUE(awaitDomainEmpty(kDomain).empty()) << describe(domainProcesses(kDomain));
 }
 
-// Both copies of agent 1 report ready before agent 3 can complete the roster, so whichever
-// note comes second is seen while the roster is still open.
+// Agent 3 never comes, so the roster is still open when the second note for agent 1 is seen.
+// The coordinator and the sim host wait long (the refusal ends them, not the wait); the agents
+// only as long as they need to get the setup, since no tick ever comes for them.
 TEST(StartupErrors, AgentHostedTwice) {
   constexpr int kDomain = 179;
   DomainGuard guard(kDomain);
   TempDir dir("duplicate");
   Child c = coordinator(kFour, kDomain, 20, dir);
   Child s = simhost(kDomain, 20, dir);
-  Child first = agent(1, kDomain, 20, dir, "-a");
-  Child second = agent(1, kDomain, 20, dir, "-b");
-  Child a0 = agent(0, kDomain, 20, dir);
-  Child a2 = agent(2, kDomain, 20, dir);
+  Child first = agent(1, kDomain, 5, dir, "-a");
+  Child second = agent(1, kDomain, 5, dir, "-b");
+  Child a0 = agent(0, kDomain, 5, dir);
+  Child a2 = agent(2, kDomain, 5, dir);
   const int cCode = c.exitCode();
   const int sCode = s.exitCode();
   const std::string cErr = c.stderr_text();
   const std::string sErr = s.stderr_text();
-  EXPECT_NE(cCode, 0) << cErr;
-  EXPECT_NE(sCode, 0) << sErr;
-  EXPECT_TRUE(cErr.find("agent 1 is hosted twice") != std::string::npos ||
-              sErr.find("agent 1 is hosted twice") != std::string::npos)
-      << "coordinator: " << cErr << "\nsim host: " << sErr;
+  EXPECT_EQ(cCode, 4) << cErr;
+  EXPECT_EQ(sCode, 4) << sErr;
+  // The pids are the two copies', in the order their notes were seen.
+  const std::string pids = std::to_string(first.pid()) + " and " + std::to_string(second.pid());
+  const std::string swapped = std::to_string(second.pid()) + " and " + std::to_string(first.pid());
+  const auto refused = [&](const std::string& err) {
+    return err.find("error: agent 1 is hosted twice (pids " + pids + ")") != std::string::npos ||
+           err.find("error: agent 1 is hosted twice (pids " + swapped + ")") != std::string::npos;
+  };
+  EXPECT_TRUE(refused(cErr) || refused(sErr)) << "coordinator: " << cErr << "\nsim host: " << sErr;
   // Not the timeout: nobody waited for agent 3 until --wait-s ran out.
   EXPECT_EQ(cErr.find("did not acknowledge"), std::string::npos) << cErr;
   EXPECT_EQ(sErr.find("never reported ready"), std::string::npos) << sErr;
@@ -125,13 +134,15 @@ TEST(StartupErrors, AgentNotInThePlan) {
   EXPECT_EQ(a.exitCode(), 4);
   const std::string err = a.stderr_text();
   expectOneErrorLine(err, "corca-agent");
-  EXPECT_NE(err.find("agent 50: not in the plan"), std::string::npos) << err;
-  EXPECT_NE(err.find("4 agents"), std::string::npos) << err;
+  EXPECT_NE(err.find("error: agent 50: not in the plan, which has 4 agents (0-3)"),
+            std::string::npos)
+      << err;
   // A block that reaches past the plan's end is refused the same way.
   Child block(concat({kAgent, "--ids", "2-5"}, bus(kDomain, 10)), dir / "block.out",
               dir / "block.err");
   EXPECT_EQ(block.exitCode(), 4);
-  EXPECT_NE(block.stderr_text().find("agents 2-5: not in the plan"), std::string::npos)
+  EXPECT_NE(block.stderr_text().find("agents 2-5: not in the plan, which has 4 agents (0-3)"),
+            std::string::npos)
       << block.stderr_text();
   c.kill();
 }

@@ -258,24 +258,29 @@ TEST(MembershipRun, RestartAtStepZeroKeepsItsOwnEarlyBundle) {
   m.beginStep(0, 0.0);
   EXPECT_EQ(m.announce({3, 1, "r1", 99}, peer(9)), RunMembership::Announcement::kCandidate);
   EXPECT_EQ(m.bundleSeen(3, 0, peer(9)), RunMembership::Fate::kStranger);
+  EXPECT_EQ(m.bundleSeen(0, 0, peer(1)), RunMembership::Fate::kHosted);
+  EXPECT_EQ(m.bundleSeen(1, 0, peer(2)), RunMembership::Fate::kHosted);
   m.peerGone(peer(3), 0.0);
-  allSend(m, 0);  // agent 3's from its old host: it stands
-  RunMembership fresh = threeBlocks();
-  fresh.beginStep(0, 0.0);
-  EXPECT_EQ(fresh.announce({3, 1, "r1", 99}, peer(9)), RunMembership::Announcement::kCandidate);
-  EXPECT_EQ(fresh.bundleSeen(3, 0, peer(9)), RunMembership::Fate::kStranger);
-  EXPECT_EQ(fresh.bundleSeen(0, 0, peer(1)), RunMembership::Fate::kHosted);
-  EXPECT_EQ(fresh.bundleSeen(1, 0, peer(2)), RunMembership::Fate::kHosted);
-  fresh.peerGone(peer(3), 0.0);
-  const StepActions a = fresh.poll(0.1, false);
+  const StepActions a = m.poll(0.1, false);
+  ASSERT_EQ(a.rejoined.size(), 1u);
   ASSERT_EQ(a.fills.size(), 1u);
+  EXPECT_EQ(a.fills[0].first, 3);
   EXPECT_EQ(a.fills[0].kind, Kind::kStranger);
   EXPECT_TRUE(a.complete);
+}
 
-  const StepActions kept = m.poll(0.1, false);
-  ASSERT_EQ(kept.rejoined.size(), 1u);
-  EXPECT_TRUE(kept.fills.empty());  // the old host's bundle of the step stands
-  EXPECT_TRUE(kept.complete);
+// A bundle of the step already in from the old host has been delivered to the others and
+// stands: the newcomer takes the block without a fill.
+TEST(MembershipRun, RestartKeepsTheOldHostsBundleOfTheStep) {
+  RunMembership m = threeBlocks();
+  m.beginStep(6, 0.0);
+  EXPECT_EQ(m.announce({3, 1, "r1", 99}, peer(9)), RunMembership::Announcement::kCandidate);
+  allSend(m, 6);
+  m.peerGone(peer(3), 0.0);
+  const StepActions a = m.poll(0.1, false);
+  ASSERT_EQ(a.rejoined.size(), 1u);
+  EXPECT_TRUE(a.fills.empty());
+  EXPECT_TRUE(a.complete);
 }
 
 // With losses tolerated, a lost block comes back whenever its process returns.

@@ -6,22 +6,30 @@
 
 namespace corca {
 
+CorridorTracker::Leg CorridorTracker::Leg::planned(const Traversal& t,
+                                                   const std::vector<Cell>& guidance) {
+  Leg leg;
+  leg.traversal = t;
+  leg.entryCell = guidance[static_cast<std::size_t>(t.firstPathIndex)];
+  if (t.entersFromOutside && t.firstPathIndex > 0)
+    leg.entrySide = guidance[static_cast<std::size_t>(t.firstPathIndex - 1)];
+  if (t.leavesToOutside) leg.exitSide = guidance[static_cast<std::size_t>(t.lastPathIndex + 1)];
+  return leg;
+}
+
+CorridorTracker::Leg CorridorTracker::Leg::added(Kind kind, Traversal t, Cell entry,
+                                                 std::optional<Cell> entrySide,
+                                                 std::optional<Cell> exitSide, std::int32_t reach) {
+  // Never "passed" on the guidance path (advance() skips traversals the agent is beyond).
+  t.firstPathIndex = t.lastPathIndex = std::numeric_limits<int>::max();
+  return Leg{kind, t, entry, entrySide, exitSide, reach};
+}
+
 CorridorTracker::CorridorTracker(std::int32_t agent, const AgentPlan& plan)
-    : agent_(agent), traversals_(plan.traversals), guidance_(plan.guidance) {
-  for (const Traversal& t : traversals_) {
-    entryCells_.push_back(plan.guidance[static_cast<std::size_t>(t.firstPathIndex)]);
-    entrySides_.push_back(
-        t.entersFromOutside && t.firstPathIndex > 0
-            ? std::optional<Cell>(plan.guidance[static_cast<std::size_t>(t.firstPathIndex - 1)])
-            : std::nullopt);
-    exitSides_.push_back(
-        t.leavesToOutside
-            ? std::optional<Cell>(plan.guidance[static_cast<std::size_t>(t.lastPathIndex + 1)])
-            : std::nullopt);
-  }
-  kinds_.assign(traversals_.size(), Kind::kPlan);
+    : agent_(agent), guidance_(plan.guidance) {
+  for (const Traversal& t : plan.traversals) legs_.push_back(Leg::planned(t, plan.guidance));
   // Agents that start inside a corridor hold it from the start, ahead of every claim.
-  if (!traversals_.empty() && !traversals_.front().entersFromOutside) {
+  if (!legs_.empty() && !legs_.front().traversal.entersFromOutside) {
     phase_ = Phase::kInside;
     claimStep_ = -1;
   }
@@ -40,14 +48,14 @@ void CorridorTracker::resumeAt(const StaticWorld& world, const Vec2& position) {
   }
   progressCell_ = Cell{-1, -1};
   next_ = 0;
-  while (next_ < traversals_.size() &&
-         static_cast<std::size_t>(traversals_[next_].lastPathIndex) < progress_)
+  while (next_ < legs_.size() &&
+         static_cast<std::size_t>(legs_[next_].traversal.lastPathIndex) < progress_)
     ++next_;
   phase_ = Phase::kIdle;
   granted_ = false;
   claimStep_ = 0;
-  if (next_ < traversals_.size() &&
-      world.corridors.corridorAt(world.grid.cellAt(position)) == traversals_[next_].corridor) {
+  if (next_ < legs_.size() &&
+      world.corridors.corridorAt(world.grid.cellAt(position)) == legs_[next_].traversal.corridor) {
     phase_ = Phase::kInside;
     claimStep_ = -1;
   }
@@ -56,7 +64,8 @@ void CorridorTracker::resumeAt(const StaticWorld& world, const Vec2& position) {
 void CorridorTracker::prepare(const StaticWorld& world) {
   prepared_ = true;
   const CorridorMap& map = world.corridors;
-  for (const Traversal& t : traversals_) {
+  for (Leg& leg : legs_) {
+    const Traversal& t = leg.traversal;
     // Counted from the end it enters by; the way back out of a U-turn, and a traversal that
     // starts inside, are taken to cover the whole corridor.
     std::int32_t reach = -1;
@@ -69,7 +78,7 @@ void CorridorTracker::prepare(const StaticWorld& world) {
         if (reach < 0 || (t.direction == 0 ? index > reach : index < reach)) reach = index;
       }
     }
-    reach_.push_back(reach);
+    leg.reach = reach;
   }
   if (guidance_.empty()) return;
   goalCorridor_ = map.corridorAt(guidance_.back());
@@ -77,22 +86,23 @@ void CorridorTracker::prepare(const StaticWorld& world) {
 }
 
 int CorridorTracker::corridorOfInterest() const {
-  return next_ < traversals_.size() ? traversals_[next_].corridor : -1;
+  return next_ < legs_.size() ? legs_[next_].traversal.corridor : -1;
 }
 
 std::vector<int> CorridorTracker::corridorsUsed() const {
   std::vector<int> ids;
-  for (const Traversal& t : traversals_) ids.push_back(t.corridor);
+  for (const Leg& leg : legs_) ids.push_back(leg.traversal.corridor);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   return ids;
 }
 
 CorridorToken CorridorTracker::token(TokenStatus status) const {
-  const Traversal& t = traversals_[next_];
+  const Leg& leg = legs_[next_];
+  const Traversal& t = leg.traversal;
   return CorridorToken{
-      agent_,        t.corridor,        static_cast<std::int8_t>(t.direction), claimStep_, status,
-      reach_[next_], !t.leavesToOutside};
+      agent_,    t.corridor,        static_cast<std::int8_t>(t.direction), claimStep_, status,
+      leg.reach, !t.leavesToOutside};
 }
 
 void CorridorTracker::trackProgress(Cell cell) {
@@ -114,9 +124,10 @@ void CorridorTracker::trackProgress(Cell cell) {
 // its right as obstacle segments are: a waiting agent must not be pushed through it, or it would
 // be inside while the other direction may be granted.
 std::optional<ObstacleSegment> CorridorTracker::mouth(const Grid& grid) const {
-  if (!entrySides_[next_]) return std::nullopt;
-  const Cell in = entryCells_[next_];
-  const Cell out = *entrySides_[next_];
+  const Leg& leg = legs_[next_];
+  if (!leg.entrySide) return std::nullopt;
+  const Cell in = leg.entryCell;
+  const Cell out = *leg.entrySide;
   const Vec2 mid = 0.5 * (grid.centre(in) + grid.centre(out));
   const Vec2 along = grid.centre(in) - grid.centre(out);
   const Vec2 half = 0.5 * Vec2(-along.y(), along.x());
@@ -125,18 +136,8 @@ std::optional<ObstacleSegment> CorridorTracker::mouth(const Grid& grid) const {
   return wall;
 }
 
-void CorridorTracker::insertTraversal(std::size_t at, Kind kind, Traversal t, Cell entry,
-                                      std::optional<Cell> entrySide, std::optional<Cell> exitSide,
-                                      std::int32_t reach) {
-  // Never "passed" on the guidance path (advance() skips traversals the agent is beyond).
-  t.firstPathIndex = t.lastPathIndex = std::numeric_limits<int>::max();
-  const auto pos = [at](auto& v) { return v.begin() + static_cast<std::ptrdiff_t>(at); };
-  traversals_.insert(pos(traversals_), t);
-  entryCells_.insert(pos(entryCells_), entry);
-  entrySides_.insert(pos(entrySides_), entrySide);
-  exitSides_.insert(pos(exitSides_), exitSide);
-  reach_.insert(pos(reach_), reach);
-  kinds_.insert(pos(kinds_), kind);
+void CorridorTracker::insertLeg(std::size_t at, Leg leg) {
+  legs_.insert(legs_.begin() + static_cast<std::ptrdiff_t>(at), std::move(leg));
   next_ = at;
   phase_ = Phase::kIdle;
   granted_ = false;
@@ -146,25 +147,26 @@ void CorridorTracker::retraceIfPushedBack(Cell cell) {
   if (phase_ != Phase::kIdle) return;
   const std::optional<Passage> passed = lastPassed();
   if (!passed || cell != passed->entrySide) return;
-  if (next_ < traversals_.size() && traversals_[next_].corridor == passed->corridor) return;
-  const std::size_t last = next_ - 1;
-  insertTraversal(next_, Kind::kRetrace, traversals_[last], entryCells_[last], entrySides_[last],
-                  exitSides_[last], reach_[last]);
+  if (next_ < legs_.size() && legs_[next_].traversal.corridor == passed->corridor) return;
+  const Leg& last = legs_[next_ - 1];
+  insertLeg(next_, Leg::added(Kind::kRetrace, last.traversal, last.entryCell, last.entrySide,
+                              last.exitSide, last.reach));
 }
 
 bool CorridorTracker::stillInTheMouth(Cell cell) const {
-  // Released the moment it left the corridor, an agent standing in the cell outside the exit was
-  // met there by the first of the other direction, granted at once and heading in through that
-  // cell: the two pressed head-on against the wall around the mouth (Gap, 200 agents). Held one
-  // cell longer, the corridor stays its direction's, and the waiting agents step aside for it.
+  // Released the moment it left the corridor, an agent standing in the cell outside the exit
+  // would meet there the first of the other direction, granted at once and heading in through
+  // that cell, and the two would press head-on against the wall around the mouth. Held one cell
+  // longer, the corridor stays its direction's, and the waiting agents step aside for it.
   // Not when that cell is its goal (it would hold the corridor for good), where the next corridor
   // of its way is entered from it (that one it must claim from there), or when clearing out of
   // its goal's corridor (it is out of the claimant's way once out of the corridor).
-  if (kinds_[next_] == Kind::kClearing || !exitSides_[next_] || cell != *exitSides_[next_] ||
+  const Leg& leg = legs_[next_];
+  if (leg.kind == Kind::kClearing || !leg.exitSide || cell != *leg.exitSide ||
       cell == guidance_.back())
     return false;
   const std::size_t after = next_ + 1;
-  return after >= traversals_.size() || entrySides_[after] != exitSides_[next_];
+  return after >= legs_.size() || legs_[after].entrySide != leg.exitSide;
 }
 
 void CorridorTracker::finishTraversal() {
@@ -175,7 +177,7 @@ void CorridorTracker::finishTraversal() {
 
 bool CorridorTracker::approaching(const StaticWorld& world, const Vec2& position,
                                   const std::vector<const AgentState*>& neighbours) const {
-  const Traversal& t = traversals_[next_];
+  const Traversal& t = legs_[next_].traversal;
   if (atCorridor(world, position)) return true;
   // The temporary expansion: an agent waiting for this corridor, same side, extends it.
   const double nearSq = world.params.expansionReach * world.params.expansionReach;
@@ -190,11 +192,11 @@ bool CorridorTracker::approaching(const StaticWorld& world, const Vec2& position
 
 bool CorridorTracker::atCorridor(const StaticWorld& world, const Vec2& position) const {
   const double reach = world.params.corridorApproach;
-  return absSq(world.grid.centre(entryCells_[next_]) - position) <= reach * reach;
+  return absSq(world.grid.centre(legs_[next_].entryCell) - position) <= reach * reach;
 }
 
 double CorridorTracker::distanceToEntry(const StaticWorld& world, const Vec2& position) const {
-  return (world.grid.centre(entryCells_[next_]) - position).norm();
+  return (world.grid.centre(legs_[next_].entryCell) - position).norm();
 }
 
 std::int64_t CorridorTracker::stepsToArrive(const StaticWorld& world, const Vec2& position) const {
@@ -213,8 +215,8 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
   // one it still had to claim was passed on the way unnoticed (swept through). Holding it, or a
   // grant for it, would lock others out for good. Clearing out of the goal's corridor starts
   // from the goal itself and goes on.
-  if (parkedAtGoal && !(next_ < traversals_.size() && kinds_[next_] == Kind::kClearing)) {
-    next_ = traversals_.size();
+  if (parkedAtGoal && !(next_ < legs_.size() && legs_[next_].kind == Kind::kClearing)) {
+    next_ = legs_.size();
     phase_ = Phase::kIdle;
     granted_ = false;
   }
@@ -222,9 +224,12 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
   trackProgress(cell);
   retraceIfPushedBack(cell);
   // Finishing one traversal may start the next, or the goal's corridor's manoeuvres, in the
-  // same step; each round either returns or has started one.
-  for (int round = 0; round < 3; ++round) {
-    if (next_ >= traversals_.size())
+  // same step; each round either returns or has started one. Three rounds cover the longest
+  // chain: the plan's last legs, a manoeuvre of the goal's corridor started after them, and the
+  // next manoeuvre (the way back in) should that one end in the same step.
+  constexpr int kRounds = 3;
+  for (int round = 0; round < kRounds; ++round) {
+    if (next_ >= legs_.size())
       if (auto held = holdGoalCorridor(world, step, position, cell, claims, neighbours))
         return *held;
     if (auto outcome = advance(world, step, position, cell, claims, neighbours)) return *outcome;
@@ -236,8 +241,9 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
     const StaticWorld& world, std::int64_t step, const Vec2& position, Cell cell,
     const ClaimVerdicts* claims, const std::vector<const AgentState*>& neighbours) {
   // One step may finish a traversal and start claiming the next: loop until settled.
-  while (next_ < traversals_.size()) {
-    const Traversal& t = traversals_[next_];
+  while (next_ < legs_.size()) {
+    const Leg& leg = legs_[next_];
+    const Traversal& t = leg.traversal;
     const bool inside = world.corridors.corridorAt(cell) == t.corridor;
     // Already beyond this corridor on the guidance path (it got through while not tracked as
     // inside, e.g. swept along): nothing left to claim.
@@ -263,7 +269,7 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
         return Outcome{token(TokenStatus::kClaim), false, {}, {}};
       case Phase::kClaiming:
         // Clearing out starts inside and still waits for its grant.
-        if (inside && kinds_[next_] != Kind::kClearing) {
+        if (inside && leg.kind != Kind::kClearing) {
           phase_ = Phase::kInside;
           continue;
         }
@@ -278,14 +284,14 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
           if (granted_) grantBest_ = std::numeric_limits<double>::infinity();
           // Away from the corridor (queueing behind the waiting ones, the temporary expansion)
           // a claim is dated by when the agent could arrive, afresh every step, so the order is
-          // that of arrival at the corridor, not at the back of the crowd: there an early
-          // claimant was buried for hundreds of steps while everyone waited for it (Gap, 200
-          // agents). Re-dated after the verdict, so that it is judged by the claim everyone saw.
+          // that of arrival at the corridor, not at the back of the crowd: an early claimant
+          // buried there would hold everyone back for as long as it takes to work its way out.
+          // Re-dated after the verdict, so that it is judged by the claim everyone saw.
           if (!granted_)
             if (const std::int64_t away = stepsToArrive(world, position); away > 0)
               claimStep_ = step + away;
         }
-        if (kinds_[next_] == Kind::kClearing) {
+        if (leg.kind == Kind::kClearing) {
           if (!granted_) return Outcome{token(TokenStatus::kClaim), false, {}, {}};
           phase_ = Phase::kInside;
           continue;
@@ -293,8 +299,9 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
         // A grant is kept until the agent is through, as long as it gets nearer: the others of
         // its direction hold back for it. One that cannot get to the corridor, pressed back by
         // the crowd that gathered at the mouth after its grant, gives the grant up and claims
-        // afresh, dated now, so that one already at the mouth goes first (Gap, 200 agents: held
-        // for hundreds of steps, the grant ended in a fallback the crowd was too dense to solve).
+        // afresh, dated now, so that one already at the mouth goes first: a grant held by one
+        // that cannot use it only stalls the crowd, and leaves it too dense for a fallback to
+        // solve.
         if (granted_) {
           const double distance = distanceToEntry(world, position);
           if (distance < grantBest_ - kGrantProgress) {
@@ -310,12 +317,11 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
       case Phase::kInside:
         if (inside) {
           std::optional<Vec2> out;
-          if (kinds_[next_] == Kind::kClearing) out = world.grid.centre(*exitSides_[next_]);
+          if (leg.kind == Kind::kClearing) out = world.grid.centre(*leg.exitSide);
           return Outcome{token(TokenStatus::kEntered), false, {}, out};
         }
         // Pushed back out through the side it entered from: still waiting to pass.
-        if (entrySides_[next_] && cell == *entrySides_[next_] &&
-            exitSides_[next_] != entrySides_[next_]) {
+        if (leg.entrySide && cell == *leg.entrySide && leg.exitSide != leg.entrySide) {
           phase_ = Phase::kClaiming;
           continue;
         }

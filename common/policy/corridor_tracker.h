@@ -47,13 +47,13 @@ class CorridorTracker {
   // of its plan ahead, its goal inside one (which it holds with a parked token once there), or
   // the cell it entered the corridor it passed last by (pushed back through it).
   bool hasWork(Cell cell) const {
-    return next_ < traversals_.size() || !prepared_ || goalCorridor_ >= 0 ||
-           (next_ > 0 && entrySides_[next_ - 1] == cell);
+    return next_ < legs_.size() || !prepared_ || goalCorridor_ >= 0 ||
+           (next_ > 0 && legs_[next_ - 1].entrySide == cell);
   }
   // The corridor whose tokens to deliver next step (-1: none). An agent that has not started
   // claiming never reads tokens, and most agents most of the time are in that phase.
   int corridorToHear() const {
-    if (next_ >= traversals_.size()) return holding_ ? goalCorridor_ : -1;
+    if (next_ >= legs_.size()) return holding_ ? goalCorridor_ : -1;
     return phase_ == Phase::kIdle ? -1 : corridorOfInterest();
   }
   // Granted a corridor it has not entered yet: the agent every waiting one holds back for.
@@ -66,16 +66,16 @@ class CorridorTracker {
   };
   std::optional<Passage> lastPassed() const {
     if (next_ == 0) return std::nullopt;
-    const std::size_t last = next_ - 1;
-    if ((kinds_[last] != Kind::kPlan && kinds_[last] != Kind::kRetrace) || !entrySides_[last] ||
-        !exitSides_[last] || *entrySides_[last] == *exitSides_[last])
+    const Leg& last = legs_[next_ - 1];
+    if ((last.kind != Kind::kPlan && last.kind != Kind::kRetrace) || !last.entrySide ||
+        !last.exitSide || *last.entrySide == *last.exitSide)
       return std::nullopt;
-    return Passage{traversals_[last].corridor, *entrySides_[last], *exitSides_[last]};
+    return Passage{last.traversal.corridor, *last.entrySide, *last.exitSide};
   }
   // Every corridor this agent may ever claim, for subscriptions.
   std::vector<int> corridorsUsed() const;
   const Traversal* current() const {
-    return next_ < traversals_.size() ? &traversals_[next_] : nullptr;
+    return next_ < legs_.size() ? &legs_[next_].traversal : nullptr;
   }
 
  private:
@@ -86,8 +86,29 @@ class CorridorTracker {
   // must let a claim past: out through the claimant's end, then back in to its goal.
   // kRetrace: pushed back out through the end it entered a corridor of its plan by, after it had
   // passed it (tokenless, swept along by the other direction's stream), the agent passes it again
-  // by a claim like any other; without one it pressed head-on into that stream at the mouth.
+  // by a claim like any other; without one it would press head-on into that stream at the mouth.
   enum class Kind { kPlan, kClearing, kReentry, kRetrace };
+
+  // One traversal leg, the plan's or one the tracker added, with everything the state machine
+  // reads of it. The invariants live here: a leg's entry cell is the corridor's cell it steps in
+  // first; entrySide is the outside cell just before it, exitSide the one just after the leg's
+  // last cell (none where the leg starts or ends inside the corridor); an added leg lies on no
+  // cell of the guidance path (see added()), so progress along that path never finishes it.
+  struct Leg {
+    Kind kind = Kind::kPlan;
+    Traversal traversal;
+    Cell entryCell;
+    std::optional<Cell> entrySide;
+    std::optional<Cell> exitSide;
+    // CorridorToken::reach; for the plan's legs it needs the map and is set by prepare().
+    std::int32_t reach = -1;
+
+    // The plan's traversal `t`, its cells read off the guidance path.
+    static Leg planned(const Traversal& t, const std::vector<Cell>& guidance);
+    // A leg the tracker adds, marked as never passed on the guidance path.
+    static Leg added(Kind kind, Traversal t, Cell entry, std::optional<Cell> entrySide,
+                     std::optional<Cell> exitSide, std::int32_t reach);
+  };
 
   // What needs the map: how deep each traversal goes, and the goal's corridor and cell.
   void prepare(const StaticWorld& world);
@@ -108,15 +129,13 @@ class CorridorTracker {
   CorridorToken parkedToken() const {
     return CorridorToken{agent_, goalCorridor_, 0, 0, TokenStatus::kParked, goalIndex_, true};
   }
-  // Inserts a traversal at `at` and makes it the next one.
-  void insertTraversal(std::size_t at, Kind kind, Traversal t, Cell entry,
-                       std::optional<Cell> entrySide, std::optional<Cell> exitSide,
-                       std::int32_t reach);
+  // Inserts a leg at `at` and makes it the next one.
+  void insertLeg(std::size_t at, Leg leg);
   // Back at the entry side of the corridor it passed last: that traversal again, first.
   void retraceIfPushedBack(Cell cell);
   void addManoeuvre(Kind kind, int direction, Cell entry, std::optional<Cell> entrySide,
                     std::optional<Cell> exitSide, std::int32_t reach);
-  // The main state machine over traversals_[next_ ...]; nullopt once none is left.
+  // The main state machine over legs_[next_ ...]; nullopt once none is left.
   std::optional<Outcome> advance(const StaticWorld& world, std::int64_t step, const Vec2& position,
                                  Cell cell, const ClaimVerdicts* claims,
                                  const std::vector<const AgentState*>& neighbours);
@@ -136,12 +155,7 @@ class CorridorTracker {
   std::optional<ObstacleSegment> mouth(const Grid& grid) const;
 
   std::int32_t agent_;
-  std::vector<Traversal> traversals_;
-  std::vector<Cell> entryCells_;                 // first corridor cell of each traversal
-  std::vector<std::optional<Cell>> entrySides_;  // outside cell it enters through
-  std::vector<std::optional<Cell>> exitSides_;   // outside cell it leaves to
-  std::vector<std::int32_t> reach_;              // per traversal, CorridorToken::reach
-  std::vector<Kind> kinds_;
+  std::vector<Leg> legs_;  // the plan's traversals, in order, with the added ones among them
   std::vector<Cell> guidance_;
   std::size_t progress_ = 0;  // furthest guidance cell the agent has stood on, in a short window
   Cell progressCell_{-1, -1};
@@ -150,7 +164,9 @@ class CorridorTracker {
   std::int64_t claimStep_ = 0;
   bool granted_ = false;
   // A granted agent that has not got kGrantProgress m nearer the corridor for
-  // kGrantPatienceSteps gives the grant up.
+  // kGrantPatienceSteps gives the grant up. Half a metre is more than the shuffle of an agent
+  // pressed in a crowd, which must not count as progress; 100 steps are ten times what a cell
+  // takes at full speed, time for the crowd at the mouth to make way if it can.
   static constexpr double kGrantProgress = 0.5;
   static constexpr std::int64_t kGrantPatienceSteps = 100;
   double grantBest_ = 0.0;

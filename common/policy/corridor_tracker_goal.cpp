@@ -13,20 +13,13 @@ void CorridorTracker::addManoeuvre(Kind kind, int direction, Cell entry,
                                    std::optional<Cell> entrySide, std::optional<Cell> exitSide,
                                    std::int32_t reach) {
   // The previous manoeuvre is done (next_ is at the end): reuse its slot.
-  if (!kinds_.empty() && kinds_.back() != Kind::kPlan) {
-    traversals_.pop_back();
-    entryCells_.pop_back();
-    entrySides_.pop_back();
-    exitSides_.pop_back();
-    reach_.pop_back();
-    kinds_.pop_back();
-  }
+  if (!legs_.empty() && legs_.back().kind != Kind::kPlan) legs_.pop_back();
   Traversal t;
   t.corridor = goalCorridor_;
   t.direction = direction;
   t.entersFromOutside = entrySide.has_value();
   t.leavesToOutside = exitSide.has_value();
-  insertTraversal(traversals_.size(), kind, t, entry, entrySide, exitSide, reach);
+  insertLeg(legs_.size(), Leg::added(kind, t, entry, entrySide, exitSide, reach));
 }
 
 std::optional<CorridorTracker::Outcome> CorridorTracker::holdGoalCorridor(
@@ -53,7 +46,7 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::holdGoalCorridor(
                  std::nullopt, goalIndex_);
     // Claiming at once, it would be ahead of the claimant it cleared out for whenever that one
     // had stepped back to let it out (its claim is re-dated by its distance): both would go
-    // round for ever (warehouse: neighbouring goals in one aisle).
+    // round for ever (neighbouring goals in one aisle).
     phase_ = Phase::kDeferring;
     deferSince_ = step;
     return std::nullopt;

@@ -11,7 +11,9 @@
 #include "common/fallback/fallback_controller.h"
 #include "common/orca/compute_velocity.h"
 #include "common/plan/agent_plan.h"
+#include "common/policy/agent_yield.h"
 #include "common/policy/corridor_tracker.h"
+#include "common/policy/neighbourhood.h"
 #include "common/policy/waypoint_follower.h"
 #include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
@@ -74,30 +76,43 @@ class Agent {
                   const Inbox& inbox);
   // A -MAPF group leader solves its group's instance once, right after the decide() of the step
   // its joins are in (the caller may time it); the plan goes out in the same step's decision.
-  bool fallbackSolvePending() const { return fallback_ && fallback_->solvePending(); }
-  void solveFallback(const StaticWorld& world, std::int64_t step, Decision& decision) {
-    fallback_->solve(world, step, decision.fallback);
-    decision.fallbackGroup = fallback_->group();
-    decision.fallbackPhase = fallback_->phase();
+  bool fallbackSolvePending() const {
+    return fallback_.controller && fallback_.controller->solvePending();
   }
-  const FallbackController* fallback() const { return fallback_ ? &*fallback_ : nullptr; }
+  void solveFallback(const StaticWorld& world, std::int64_t step, Decision& decision) {
+    fallback_.controller->solve(world, step, decision.fallback);
+    decision.fallbackGroup = fallback_.controller->group();
+    decision.fallbackPhase = fallback_.controller->phase();
+  }
+  const FallbackController* fallback() const {
+    return fallback_.controller ? &*fallback_.controller : nullptr;
+  }
 
  private:
+  // What it selected this step of what it heard (selectNeighbours), in the three forms its parts
+  // read: the same neighbours, nearest first, in each.
+  struct Selected {
+    std::vector<RankedNeighbour> ranked;    // for the yield and the drift
+    std::vector<MovingDisc> discs;          // for ORCA
+    std::vector<const AgentState*> states;  // for the corridor tracker
+  };
+  // The -MAPF fallback's share (behaviour.fallback only).
+  struct Fallback {
+    std::optional<FallbackController> controller;
+    bool waitedLastStep = false;        // it waited for a corridor: not stalled
+    std::vector<Vec2> route;            // scratch: the waypoints ahead, for a join
+    std::vector<double> combinedRadii;  // scratch: per neighbour, while executing a group plan
+  };
+  // ORCA's inputs beyond the neighbours and the map, and its scratch.
+  struct Orca {
+    std::vector<ObstacleSegment> walls;  // temporary walls (a corridor mouth while waiting)
+    OrcaScratch scratch;
+  };
+
   void selectNeighbours(const StaticWorld& world, const SelfState& self,
                         const std::vector<const AgentState*>& seen);
-  std::optional<Vec2> yieldTarget(const StaticWorld& world, const Vec2& position) const;
-  Vec2 yieldPoint(const StaticWorld& world, const Vec2& position, const AgentState& s) const;
-  std::optional<Vec2> offTheirLine(const StaticWorld& world, const Vec2& position,
-                                   const AgentState& s) const;
-  std::optional<Vec2> clearOfGoalTaker(const StaticWorld& world, const Vec2& position) const;
-  // The neighbour nearer to this agent's waypoint that it must give way to there, if any.
-  const AgentState* aheadAtSharedWaypoint(const StaticWorld& world, const Vec2& position) const;
-  std::optional<Vec2> aheadOfEntrant(const StaticWorld& world, const Vec2& position) const;
-  // Finds, once, whether the goal is at a corridor's mouth (intoMouth_).
-  void noteGoalAtMouth(const StaticWorld& world);
-  Vec2 towards(const StaticWorld& world, const Vec2& position, const Vec2& target,
-               bool stopThere) const;
-  Vec2 driftVelocity(const StaticWorld& world, const Vec2& position) const;
+  // The read-only view the yield and the drift decide on, once the route is settled this step.
+  Neighbourhood around(const StaticWorld& world, const Vec2& position) const;
   // CheckDependency on the neighbours selected this step.
   CorridorTracker::Outcome trackCorridors(const StaticWorld& world, std::int64_t step,
                                           const SelfState& self, const Inbox& inbox, bool parked);
@@ -105,25 +120,20 @@ class Agent {
   bool decideFallback(const StaticWorld& world, std::int64_t step, const SelfState& self,
                       const Inbox& inbox, bool parked, Decision& d);
 
+  // Who it is and what it runs.
   std::int32_t id_;
   Vec2 goal_;
   Behaviour behaviour_;
+  // Where its plan leads it.
   WaypointFollower waypoints_;
   CorridorTracker corridors_;
-  std::optional<Vec2> driftOrigin_;
-  std::vector<ObstacleSegment> walls_;          // temporary walls (a corridor mouth while waiting)
-  std::optional<FallbackController> fallback_;  // -MAPF variants only
-  std::vector<Vec2> route_;                     // scratch: the waypoints ahead
-  bool waitedLastStep_ = false;                 // for the fallback: waiting for a corridor
-  bool goalAtMouthKnown_ = false;               // intoMouth_ is found on the first decision
-  // The goal is next to a corridor, outside it: the unit step from the goal's cell into it.
-  std::optional<Vec2> intoMouth_;
-
-  OrcaScratch scratch_;
-  std::vector<std::pair<double, const AgentState*>> ranked_;  // selected neighbours, nearest first
-  std::vector<MovingDisc> neighbours_;
-  std::vector<double> combinedRadii_;        // per neighbour, while executing a fallback plan
-  std::vector<const AgentState*> selected_;  // ranked_ without distances, for the tracker
+  // The drift's and the yield's own state.
+  std::optional<Vec2> driftOrigin_;  // where the current wait for a corridor began
+  GoalMouth goalMouth_;              // found on the first step it may yield
+  Fallback fallback_;
+  // Rebuilt every step.
+  Selected selected_;
+  Orca orca_;
 };
 
 }  // namespace corca

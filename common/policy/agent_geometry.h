@@ -1,12 +1,20 @@
-// Geometry the agent's yielding and drifting share (agent.cpp, agent_yield.cpp): which side of a
-// neighbour's line an agent is on, and whether there is room to step there.
+// Geometry the agent's yielding and drifting share (agent_yield.cpp, agent_drift.cpp): how wide a
+// body is, which side of a neighbour's line an agent is on, and whether there is room to step
+// there.
 #pragma once
 
+#include "common/config/params.h"
 #include "common/planning/line_of_sight.h"
 #include "common/protocol/messages.h"
 #include "common/world/static_world.h"
 
 namespace corca::agent_geometry {
+
+// A body's width: the distance between two agents' centres when their discs, safety margin
+// included, touch. Stepping aside by it takes an agent off a neighbour's line.
+inline double bodyWidth(const Params& params) {
+  return 2.0 * params.velocityRadius();
+}
 
 // The unit vector across a neighbour's heading (its preferred velocity, not zero) pointing to the
 // side of its line that `position` is on: the way off that line.
@@ -18,7 +26,7 @@ inline Vec2 sideOfLine(const AgentState& s, const Vec2& position) {
 
 // Room for a body's width from `from` along `dir` (a unit vector), by the true radius.
 inline bool roomAlong(const StaticWorld& world, const Vec2& from, const Vec2& dir) {
-  const double body = 2.0 * world.params.velocityRadius();
+  const double body = bodyWidth(world.params);
   return lineOfSight(world.grid, from, from + body * dir, world.params.radius);
 }
 

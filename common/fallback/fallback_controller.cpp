@@ -108,21 +108,20 @@ FallbackCommand FallbackController::update(const StaticWorld& world, const Fallb
     case FallbackPhase::kNone: {
       // A parked agent is not moving and counts as stalled for its neighbours. Nudged off its goal
       // by a passing neighbour, it is not stalled itself: it had been waiting at its goal, not
-      // stuck on its way. Without a fresh speed window it started a group the step it left the
-      // goal tolerance (most of the calls on Gap at 200 agents).
+      // stuck on its way. Its speed window starts afresh, or the parked steps' zero speeds would
+      // start a group the step it left the goal tolerance.
       if (parkedLastStep_ && !self.parked) meter_.resetSpeeds();
       parkedOnce_ = parkedOnce_ || self.parked;
       parkedLastStep_ = self.parked;
       const double toGoal = (self.goal - self.position).norm();
       // Steps without progress count on across parking, but not while parked or nudged less than
       // a cell off the goal: two agents whose goals lie side by side in a one-cell aisle, each
-      // pushing the other off its goal in turn, never stayed off it long enough to count as
-      // stalled, and pushed each other to and fro for good (warehouse, 200 agents, instance 18).
+      // pushing the other off its goal in turn, never stay off it long enough to count as
+      // stalled, and would push each other to and fro for good.
       const bool nearItsGoal = parkedOnce_ && toGoal < world.grid.cellSize();
       // The steps spent waiting for a corridor are left out of the speed window: granted after a
-      // long wait, an agent's window was full of the wait's zero speeds, and it started a group
-      // the step it set off (most of the calls on Gap at 200 agents once claims were dated by
-      // arrival). Waiting restarts the progress count.
+      // long wait, an agent's window would be full of the wait's zero speeds, and it would start
+      // a group the step it set off. Waiting restarts the progress count.
       if (self.waiting) {
         meter_.restartProgress();
       } else {
@@ -141,7 +140,7 @@ FallbackCommand FallbackController::update(const StaticWorld& world, const Fallb
       // a queue an agent starts none either, unless it is the granted one the queue waits for;
       // that one needs no stalled partner: the queue is held still for it by the protocol, so
       // it never counts as stalled, and a claimant standing on its way to the door would wait
-      // for it for good (room, 50 agents, instance 10).
+      // for it for good.
       const bool queueNearby = queueingNeighbour(self);
       const bool partner = stalledNeighbour(self) || (self.granted && queueNearby);
       if (self.parked || !stalled_ || !partner || (queueNearby && !self.granted))

@@ -42,9 +42,9 @@ inline constexpr double kFallbackSafetyMargin = 0.05;
 inline constexpr double kFallbackTimeHorizon = 1.0;
 // The distance between centres a member keeps from a neighbour, as a combined ORCA radius. The
 // thin margin is for fellow members only, who move by the same plan. Towards anyone else it is
-// the full distance that neighbour keeps from the member too: with less, the member pressed on
-// while the bystander, already inside its own margin, took half of the push and was squeezed into
-// true contact with the agents behind it.
+// the full distance that neighbour keeps from the member too: with less, the member presses on
+// while the bystander, already inside its own margin, takes half of the push and is squeezed
+// into true contact with the agents behind it.
 inline double memberCombinedRadius(bool fellow, const Params& world) {
   const double margin =
       fellow ? std::min(world.safetyMargin, kFallbackSafetyMargin) : world.safetyMargin;

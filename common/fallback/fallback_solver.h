@@ -13,9 +13,10 @@
 namespace corca {
 
 // Cells of margin around the group's bounding box, so a member's way out of the jam is inside the
-// instance. The public ORCA*-MAPF uses the observation range, 3; with 3, two agents face to face
-// in a one-cell warehouse aisle found no plan when the crossing that lets one step aside was
-// further away (corca-mapf, warehouse, 200 agents: 18 of 25 solved with 3, 21 with 5).
+// instance. More than the public ORCA*-MAPF's 3 (its observation range): two agents face to face
+// in a one-cell aisle have no plan unless the instance reaches the crossing that lets one step
+// aside, and in aisle maps that crossing is often further away (docs/benchmarks.md, "Why the
+// policy's rules are as they are").
 inline constexpr int kFallbackWindowMargin = 5;
 // Steps every member gets to reach its start cell, and per plan step after that, before the
 // group dissolves. An agent at 1 m/s crosses a cell in 10 steps; the slack covers waiting.

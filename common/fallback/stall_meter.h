@@ -2,7 +2,7 @@
 // moving): the mean of an agent's own speed over the last `window` steps. It also counts an
 // agent that keeps moving without getting any nearer its goal for `noProgressWindow` steps: two
 // agents face to face in a one-cell aisle push each other back and forth as a pair, at well
-// above the speed threshold, for ever (warehouse, 200 agents, instance 7).
+// above the speed threshold, for ever.
 #pragma once
 
 #include <algorithm>
@@ -59,7 +59,8 @@ class StallMeter {
   }
 
  private:
-  // Metres nearer the goal that count as progress.
+  // Metres nearer the goal that count as progress: half a cell, more than the to and fro of a
+  // pushed pair, which must not count.
   static constexpr double kStep = 0.5;
 
   std::vector<double> speeds_;

@@ -11,10 +11,13 @@ namespace {
 
 // A check also tests this much more than the radius, so that most later steps can skip it.
 constexpr double kCheckSlack = 0.1;
-// Steps in one cell after which an agent counts as held up.
+// Steps in one cell after which an agent counts as held up: twice what crossing a cell takes at
+// full speed, so an agent merely passing through is never taken for one.
 constexpr int kHeldUpSteps = 20;
 // A leg that only just clears a wall is re-checked after moves off it this small (m).
 constexpr double kGrazingTolerance = 0.005;
+// Two points are the same: both are the same cell's centre, equal up to rounding.
+constexpr double kSamePointSq = 1e-12;
 
 }  // namespace
 
@@ -30,9 +33,10 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   // a waypoint off-line at a narrow opening would otherwise lose sight and loop back for ever.
   // With repair on, an agent that was pushed past its waypoint (it is within a cell of it, on
   // the side the next leg leads to) goes on as well: heading back for the exact point can trap
-  // it for good against the corners of the gap it just came through. Requiring it to be beyond
-  // the waypoint along the leg it came by too saved sight tests but cost room runs (111 against
-  // 118 of 175 solved at 15-45 agents).
+  // it for good against the corners of the gap it just came through. Being on the next leg's
+  // side is enough; requiring it to be beyond the waypoint along the leg it came by too would
+  // save sight tests but leave more agents trapped in rooms (docs/benchmarks.md, "Why the
+  // policy's rules are as they are").
   const double passedSq = world.grid.cellSize() * world.grid.cellSize();
   while (!onFinalLeg()) {
     const Vec2& next = waypoints_[next_ + 1];
@@ -117,9 +121,10 @@ void WaypointFollower::repair(const StaticWorld& world, const Vec2& position) {
   const auto path = shortestPath4(grid, from, to);
   if (!path || path->size() < 2) return;
   // The repaired path is pulled from where the agent stands, as the paper says, not from its
-  // cell's centre: an agent pushed aside by a parked one that stands near that centre was sent
-  // straight back behind it, for ever. The leg from the position is kept clear with the margin
-  // where it can be, with the true radius only when the agent is already that close to a wall.
+  // cell's centre: an agent pushed aside by a parked one that stands near that centre would be
+  // sent straight back behind it, again and again. The leg from the position is kept clear with
+  // the margin where it can be, with the true radius only when the agent is already that close
+  // to a wall.
   const auto lastVisible = [&](double radius) {
     std::size_t k = 0;
     while (k + 1 < path->size() && lineOfSight(grid, position, grid.centre((*path)[k + 1]), radius))
@@ -131,7 +136,7 @@ void WaypointFollower::repair(const StaticWorld& world, const Vec2& position) {
   const std::vector<Cell> rest(path->begin() + static_cast<std::ptrdiff_t>(first), path->end());
   std::vector<Vec2> pulled = stringPull(grid, rest, world.params.velocityRadius());
   // The last pulled point is the current waypoint's cell; the waypoint itself is already listed.
-  if (pulled.size() > 1 || absSq(pulled.back() - current()) < 1e-12) pulled.pop_back();
+  if (pulled.size() > 1 || absSq(pulled.back() - current()) < kSamePointSq) pulled.pop_back();
   if (pulled.empty()) return;
   waypoints_.insert(waypoints_.begin() + static_cast<std::ptrdiff_t>(next_), pulled.begin(),
                     pulled.end());

@@ -1,8 +1,9 @@
 // The corridor-token rule (corridor_token.h) evaluated from a digest of one corridor's tokens.
 // Every claimant of a corridor receives the same tokens; when a whole crowd waits for one
-// corridor (the Gap's opening at 200 agents), checking each claim against every token costs the
-// square of the crowd per step. The digest keeps only what the rule looks at, gathered once per
-// corridor and step, and answers each claim in constant time with the same verdict.
+// corridor (a single opening between two crowded halves of a map), checking each claim against
+// every token costs the square of the crowd per step. The digest keeps only what the rule looks
+// at, gathered once per corridor and step, and answers each claim in constant time with the same
+// verdict.
 #pragma once
 
 #include <cstdint>

@@ -96,8 +96,7 @@ TEST(CorcaScenario, CorridorIsFoundAndBothAgentsTraverseIt) {
 
 // An agent can be swept past a corridor it was claiming without being seen inside it (here it
 // jumps there, beyond the progress look-ahead). Parked at its goal, it must not go on claiming:
-// its claim, once granted, made every later agent of its direction wait for good (Gap, 200
-// agents, instance 8: one agent left, stalled).
+// its claim, once granted, would make every later agent of its direction wait for good.
 TEST(CorcaScenario, AgentParkedAtItsGoalDropsAClaimItNoLongerNeeds) {
   const Grid grid = test::gridFromRows({
       "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
@@ -187,9 +186,8 @@ std::int64_t walkTheMiddleRow(Agent& agent, const StaticWorld& world,
 
 // Its goal at a corridor's mouth, an agent pushed a little off it still stands in the way in: it
 // keeps yielding within a cell of the goal instead of pressing back onto it against the agent
-// coming through (Gap, 200 agents, instance 20). Pushed back into the corridor it came by, it
-// goes out the way it came ahead of an agent coming in through its goal's mouth, and with nobody
-// coming it heads back onto its goal.
+// coming through. Pushed back into the corridor it came by, it goes out the way it came ahead of
+// an agent coming in through its goal's mouth, and with nobody coming it heads back onto its goal.
 TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsAndGoesOutAheadOfAnEntrant) {
   const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
   const Vec2 goal = world.grid.centre({5, 3});
@@ -284,8 +282,8 @@ TEST(CorcaScenario, AgentParkedInFrontOfAHeldUpNeighbourYields) {
 }
 
 // Its goal in a room's corner, taken by a neighbour on its way out that this agent stands in the
-// way of: the agent steps off the neighbour's line instead of pressing it into the corner (room,
-// 50 agents: neither moved again). Not for a neighbour waiting there, which the agent's push moves.
+// way of: the agent steps off the neighbour's line instead of pressing it into the corner, where
+// neither could move again. Not for a neighbour waiting there, which the agent's push moves.
 TEST(CorcaScenario, AgentNearItsGoalStepsAsideForTheNeighbourLeavingIt) {
   const Grid grid = test::gridFromRows({"@@@@@@@", "@.....@", "@.....@", "@.....@", "@@@@@@@"});
   const auto world = corcaWorld(grid);
@@ -415,7 +413,7 @@ TEST(CorcaScenario, AgentWaitingBesideAMouthStepsAsideForTheOneGrantedBehindIt) 
 
 // The agent granted the door must get out at the far mouth, where the agents waiting to come the
 // other way stand. One standing on its line steps aside while it is still in the room beyond;
-// giving way only once it was a body away, they held it pressed back into its own queue.
+// giving way only once it is a body away, they would hold it pressed back into its own queue.
 TEST(CorcaScenario, AgentWaitingAtTheFarMouthStepsOffTheLineOfOneComingThrough) {
   const Grid grid = test::twoRoomsWithADoor();
   auto world = corcaWorld(grid);
@@ -500,8 +498,8 @@ TEST(CorcaScenario, WaitingAgentDriftsBackOnlyWithNobodyOnTheMoveNearby) {
 
 // Neighbouring goals in one corridor, reached in the wrong order: the agent bound for the nearer
 // goal gets there first, and the other must pass it. Parked in the corridor, the first clears out
-// for the second's claim and comes back after it (warehouse, scenario 5: the two swapped places
-// back and forth for the whole run).
+// for the second's claim and comes back after it, instead of the two swapping places back and
+// forth for good.
 TEST(CorcaScenario, NeighbouringGoalsInACorridorReachedInTheWrongOrderAreBothReached) {
   const Grid grid = test::twoRooms();
   const std::vector<AgentTask> tasks = {{grid.centre({14, 3}), grid.centre({11, 3}), 2},

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "dds/bus_flags.h"
-#include "tools/corca/param_flags.h"
-#include "tools/corca/run_instance.h"
+#include "io/flags/param_flags.h"
+#include "io/instance.h"
 
 namespace corca::coordinator {
 

@@ -6,7 +6,7 @@
 #include "common/map/gap_instances.h"
 #include "io/map_files.h"
 #include "tools/corca/command.h"
-#include "tools/corca/run_instance.h"
+#include "io/instance.h"
 
 namespace corca::cli {
 namespace {

@@ -9,9 +9,9 @@
 #include "io/plan_io.h"
 #include "io/result_io.h"
 #include "tools/corca/command.h"
-#include "tools/corca/param_flags.h"
+#include "io/flags/param_flags.h"
 #include "tools/corca/render.h"
-#include "tools/corca/run_instance.h"
+#include "io/instance.h"
 
 namespace corca::cli {
 namespace {

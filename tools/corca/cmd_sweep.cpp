@@ -22,9 +22,9 @@
 
 #include "io/result_io.h"
 #include "tools/corca/command.h"
-#include "tools/corca/param_flags.h"
+#include "io/flags/param_flags.h"
 #include "tools/corca/subprocess.h"
-#include "tools/corca/sweep_plan.h"
+#include "tools/corca/sweep/sweep_plan.h"
 
 namespace corca::cli {
 namespace {

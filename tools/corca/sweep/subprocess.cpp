@@ -1,4 +1,4 @@
-#include "tools/corca/subprocess.h"
+#include "tools/corca/sweep/subprocess.h"
 
 #include <fcntl.h>
 #include <poll.h>

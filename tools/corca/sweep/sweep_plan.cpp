@@ -1,4 +1,4 @@
-#include "tools/corca/sweep_plan.h"
+#include "tools/corca/sweep/sweep_plan.h"
 
 #include <google/protobuf/struct.pb.h>
 #include <google/protobuf/util/json_util.h>

@@ -1,4 +1,4 @@
-#include "tools/corca/param_flags.h"
+#include "io/flags/param_flags.h"
 
 #include <algorithm>
 #include <limits>

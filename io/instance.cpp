@@ -1,4 +1,4 @@
-#include "tools/corca/run_instance.h"
+#include "io/instance.h"
 
 #include <time.h>
 

@@ -64,7 +64,7 @@ class AgentProcess {
     toSimHost(*initial);
     for (std::int64_t step = 0;; ++step) {
       const std::optional<idl::Tick> tick = initial ? awaitFirstTick() : awaitTick(step);
-      if (!tick) return 130;
+      if (!tick) return kExitInterrupted;
       if (tick->stop()) {
         spdlog::info("{}: run over at step {} ({})", blockName(options_.first, options_.count),
                      tick->step(), tick->stop_reason());
@@ -82,7 +82,7 @@ class AgentProcess {
         toPeers(*initial, *tick);
         initial.reset();
       }
-      if (!gatherBundles(*tick)) return 130;
+      if (!gatherBundles(*tick)) return kExitInterrupted;
       advance(step);
       readPositions(*tick);
       const idl::StateBundle next = bundleOf(step + 1, addressed());

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     }
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? corca::dds::kExitOk : corca::dds::kExitUsage;
+    return code == 0 ? corca::kExitOk : corca::kExitUsage;
   }
   return corca::dds::runProcess(
       "corca-agent", options.process.logLevel,

@@ -11,7 +11,9 @@
 #include "dds/fleet_setup.h"
 #include "dds/ready_roster.h"
 #include "dds/take.h"
+#include "io/instance.h"
 #include "io/plan_io.h"
+#include "io/process/exit_codes.h"
 
 namespace corca::coordinator {
 namespace {
@@ -30,16 +32,16 @@ std::string readText(const std::string& path) {
 
 int runCoordinator(const CoordinatorOptions& options, const std::atomic<bool>& stop) {
   const Params params = options.params.resolve();
-  const cli::Instance instance = options.instance.load(params);
-  std::optional<cli::SavedPlan> saved;
+  const io::Instance instance = options.instance.load(params);
+  std::optional<io::SavedPlan> saved;
   if (!options.planPath.empty())
-    saved = cli::SavedPlan{options.planPath, io::readPlanFile(options.planPath)};
+    saved = io::SavedPlan{options.planPath, io::readPlanFile(options.planPath)};
   const auto planStart = Clock::now();
   const StaticWorld world(instance.grid, params);
-  const FleetPlan plan = cli::planInstance(world, instance, saved ? &*saved : nullptr);
+  const FleetPlan plan = io::planInstance(world, instance, saved ? &*saved : nullptr);
   const double planSeconds = std::chrono::duration<double>(Clock::now() - planStart).count();
-  const std::string mapName = cli::baseName(instance.mapPath);
-  const std::string scenName = cli::baseName(instance.scenPath);
+  const std::string mapName = io::baseName(instance.mapPath);
+  const std::string scenName = io::baseName(instance.scenPath);
   const idl::FleetSetup setup = dds::encodeSetup(
       mapName, scenName, readText(instance.mapPath),
       io::toPlanFile(plan, params, instance.grid, instance.scenario.agents, mapName, scenName));
@@ -59,7 +61,7 @@ int runCoordinator(const CoordinatorOptions& options, const std::atomic<bool>& s
   const auto deadline = Clock::now() + std::chrono::duration<double>(options.process.waitSeconds);
   std::uint64_t seen = wakeup.count();
   while (!(roster.agentsComplete() && roster.simHostSeen())) {
-    if (stop) return 130;
+    if (stop) return kExitInterrupted;
     for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader))
       roster.add(note, dds::writerPrefix(info));
     if (roster.agentsComplete() && roster.simHostSeen()) break;
@@ -76,7 +78,7 @@ int runCoordinator(const CoordinatorOptions& options, const std::atomic<bool>& s
   setupWriter->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
   spdlog::info("setup acknowledged by {} agents in {} processes and the sim host",
                plan.agents.size(), roster.blocks().size());
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace corca::coordinator

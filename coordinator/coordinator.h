@@ -9,15 +9,15 @@
 #include <string>
 
 #include "dds/bus_flags.h"
+#include "io/flags/instance_flags.h"
 #include "io/flags/param_flags.h"
-#include "io/instance.h"
 
 namespace corca::coordinator {
 
 struct CoordinatorOptions {
   dds::ProcessFlags process;
-  cli::InstanceFlags instance;
-  cli::ParamFlags params;
+  flags::InstanceFlags instance;
+  flags::ParamFlags params;
   std::string planPath;  // empty: plan now
 };
 

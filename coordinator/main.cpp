@@ -3,6 +3,7 @@
 
 #include "coordinator/coordinator.h"
 #include "dds/process_main.h"
+#include "io/flags/usage.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"corca-coordinator: computes and distributes the fleet's plan over DDS"};
@@ -15,8 +16,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? corca::dds::kExitOk : corca::dds::kExitUsage;
+    return corca::flags::exitAfterParse(app, e);
   }
   return corca::dds::runProcess("corca-coordinator", options.process.logLevel,
                                 [&](const std::atomic<bool>& stop) {

@@ -4,4 +4,4 @@
 file(GLOB CORCA_DDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(corca_dds STATIC ${CORCA_DDS_SOURCES})
 target_include_directories(corca_dds PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(corca_dds PUBLIC corca_idl corca_io CLI11::CLI11)
+target_link_libraries(corca_dds PUBLIC corca_idl corca_io corca_process CLI11::CLI11)

@@ -1,19 +1,16 @@
 // What every corca DDS process does around its work: logging to stderr at the chosen level,
-// SIGINT and SIGTERM turned into a stop flag so participants are deleted cleanly (no leftover
-// shared-memory segments), and errors turned into one line and the documented exit codes.
+// SIGINT and SIGTERM turned into a stop flag (io/process/stop_signals.h) so participants are
+// deleted cleanly (no leftover shared-memory segments), and errors turned into one line and the
+// documented exit codes (io/process/exit_codes.h).
 #pragma once
 
 #include <atomic>
 #include <functional>
 #include <string>
 
-namespace corca::dds {
+#include "io/process/exit_codes.h"
 
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitUsage = 2;
-inline constexpr int kExitInvalidInput = 3;
-inline constexpr int kExitRuntime = 4;
-inline constexpr int kExitInterrupted = 130;
+namespace corca::dds {
 
 // Runs `work` with the stop flag that signals set; returns its exit code or, for an exception,
 // prints "<program>: error: <what>" and returns kExitInvalidInput (InputError) or kExitRuntime.

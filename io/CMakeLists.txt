@@ -13,3 +13,6 @@ target_compile_options(corca_proto PRIVATE -Wno-error -w)
 
 add_library(corca_io STATIC ${CORCA_IO_SOURCES})
 target_link_libraries(corca_io PUBLIC corca_core corca_proto spdlog::spdlog)
+
+add_subdirectory(process)
+add_subdirectory(flags)

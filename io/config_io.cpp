@@ -5,11 +5,18 @@
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
 
+#include "common/config/param_table.h"
 #include "common/map/input_error.h"
 
 namespace corca::io {
 namespace {
+
+using google::protobuf::FieldDescriptor;
+using google::protobuf::Reflection;
 
 // Keeps the first syntax error with its line, so the message names file and line.
 class FirstError : public google::protobuf::io::ErrorCollector {
@@ -28,64 +35,68 @@ class FirstError : public google::protobuf::io::ErrorCollector {
   std::string message_;
 };
 
+// The Config field of a parameter. config.proto and the table are kept in step by a unit test
+// (tests/unit/param_table_test.cpp), so a missing one is a bug, not an input error.
+const FieldDescriptor* configField(const ParamInfo& info) {
+  const FieldDescriptor* field = proto::Config::descriptor()->FindFieldByName(info.name);
+  if (!field) throw std::logic_error(std::string("config.proto has no field ") + info.name);
+  return field;
+}
+
 }  // namespace
 
 proto::Config toProto(const Params& p) {
   proto::Config c;
-  c.set_algo(algorithmName(p.algorithm));
-  c.set_radius(p.radius);
-  c.set_safety_margin(p.safetyMargin);
-  c.set_max_speed(p.maxSpeed);
-  c.set_dt(p.dt);
-  c.set_observation_range(p.observationRange);
-  c.set_max_neighbours(p.maxNeighbours);
-  c.set_time_horizon(p.timeHorizon);
-  c.set_time_horizon_obst(p.wallHorizon());
-  c.set_obstacle_range(p.obstacleRange);
-  c.set_goal_tolerance(p.goalTolerance);
-  c.set_waypoint_tolerance(p.waypointTolerance);
-  c.set_max_steps(static_cast<std::int32_t>(p.maxSteps));
-  c.set_stall_window(p.stallWindow);
-  c.set_stall_speed(p.stallSpeed);
-  c.set_cell_size(p.cellSize);
-  c.set_seed(p.seed);
-  c.set_corridor_approach(p.corridorApproach);
-  c.set_drift_alpha(p.driftAlpha);
-  c.set_expansion_reach(p.expansionReach);
-  c.set_corridor_batch_limit(p.corridorBatchLimit);
-  c.set_mapf_stall_window(p.mapfStallWindow);
-  c.set_mapf_stall_speed(p.mapfStallSpeed);
+  for (const ParamInfo& info : paramTable()) {
+    const FieldDescriptor* field = configField(info);
+    const Reflection* r = c.GetReflection();
+    std::visit(
+        [&](auto member) {
+          const auto& v = p.*member;
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, Algorithm>) {
+            r->SetString(&c, field, algorithmName(v));
+          } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+            // Results say what the run used, not that it was left to the algorithm.
+            r->SetDouble(&c, field, v ? *v : info.unset(p));
+          } else if constexpr (std::is_same_v<T, double>) {
+            r->SetDouble(&c, field, v);
+          } else if constexpr (std::is_same_v<T, std::uint32_t>) {
+            r->SetUInt32(&c, field, v);
+          } else {
+            r->SetInt32(&c, field, static_cast<std::int32_t>(v));
+          }
+        },
+        info.member);
+  }
   return c;
 }
 
 Params applyConfig(const proto::Config& c, Params p, const std::string& source) {
-  if (c.has_algo()) {
-    const auto algo = parseAlgorithm(c.algo());
-    if (!algo) throw InputError(source, 0, "algo: unknown algorithm '" + c.algo() + "'");
-    p.algorithm = *algo;
+  const Reflection* r = c.GetReflection();
+  for (const ParamInfo& info : paramTable()) {
+    const FieldDescriptor* field = configField(info);
+    if (!r->HasField(c, field)) continue;
+    std::visit(
+        [&](auto member) {
+          auto& v = p.*member;
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, Algorithm>) {
+            const std::string name = r->GetString(c, field);
+            const auto algo = parseAlgorithm(name);
+            if (!algo) throw InputError(source, 0, "algo: unknown algorithm '" + name + "'");
+            v = *algo;
+          } else if constexpr (std::is_same_v<T, std::optional<double>> ||
+                               std::is_same_v<T, double>) {
+            v = r->GetDouble(c, field);
+          } else if constexpr (std::is_same_v<T, std::uint32_t>) {
+            v = r->GetUInt32(c, field);
+          } else {
+            v = r->GetInt32(c, field);
+          }
+        },
+        info.member);
   }
-  if (c.has_radius()) p.radius = c.radius();
-  if (c.has_safety_margin()) p.safetyMargin = c.safety_margin();
-  if (c.has_max_speed()) p.maxSpeed = c.max_speed();
-  if (c.has_dt()) p.dt = c.dt();
-  if (c.has_observation_range()) p.observationRange = c.observation_range();
-  if (c.has_max_neighbours()) p.maxNeighbours = c.max_neighbours();
-  if (c.has_time_horizon()) p.timeHorizon = c.time_horizon();
-  if (c.has_time_horizon_obst()) p.timeHorizonObst = c.time_horizon_obst();
-  if (c.has_obstacle_range()) p.obstacleRange = c.obstacle_range();
-  if (c.has_goal_tolerance()) p.goalTolerance = c.goal_tolerance();
-  if (c.has_waypoint_tolerance()) p.waypointTolerance = c.waypoint_tolerance();
-  if (c.has_max_steps()) p.maxSteps = c.max_steps();
-  if (c.has_stall_window()) p.stallWindow = c.stall_window();
-  if (c.has_stall_speed()) p.stallSpeed = c.stall_speed();
-  if (c.has_cell_size()) p.cellSize = c.cell_size();
-  if (c.has_seed()) p.seed = c.seed();
-  if (c.has_corridor_approach()) p.corridorApproach = c.corridor_approach();
-  if (c.has_drift_alpha()) p.driftAlpha = c.drift_alpha();
-  if (c.has_expansion_reach()) p.expansionReach = c.expansion_reach();
-  if (c.has_corridor_batch_limit()) p.corridorBatchLimit = c.corridor_batch_limit();
-  if (c.has_mapf_stall_window()) p.mapfStallWindow = c.mapf_stall_window();
-  if (c.has_mapf_stall_speed()) p.mapfStallSpeed = c.mapf_stall_speed();
   if (const auto problem = checkParams(p)) throw InputError(source, 0, *problem);
   return p;
 }

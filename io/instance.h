@@ -1,20 +1,17 @@
-// Loads an instance from files, plans it, runs it in-process with a wall clock around each step,
-// optionally records it, and returns the RunResult.
+// One instance from files, and its plan: what `corca run`, `corca launch` and the coordinator all
+// start from, so that they load, validate and plan an instance in exactly the same way.
 #pragma once
 
-#include <CLI/CLI.hpp>
-#include <memory>
-#include <optional>
 #include <string>
 
 #include "common/config/params.h"
 #include "common/map/grid.h"
 #include "common/map/scenario.h"
 #include "common/plan/fleet_plan.h"
+#include "common/world/static_world.h"
 #include "io/proto/plan.pb.h"
-#include "io/proto/result.pb.h"
 
-namespace corca::cli {
+namespace corca::io {
 
 struct Instance {
   std::string mapPath;
@@ -27,33 +24,16 @@ struct Instance {
 Instance loadInstance(const std::string& mapPath, const std::string& scenPath, int agents,
                       const Params& params);
 
-// The --map, --scen and --agents flags of the commands that work on one instance.
-struct InstanceFlags {
-  std::string map;
-  std::string scen;
-  int agents = 0;
-  void addTo(CLI::App& app);
-  Instance load(const Params& params) const { return loadInstance(map, scen, agents, params); }
-};
-
 // A `corca plan` file, read once.
 struct SavedPlan {
   std::string path;
   proto::PlanFile file;
 };
 
-struct RunOptions {
-  std::string recordPath;  // empty: no record
-  int recordEvery = 1;
-  std::optional<SavedPlan> plan;  // none: plan now
-};
-
 // Pre-processing for the instance (Algorithm 2), or `saved` after checking it fits.
 FleetPlan planInstance(const StaticWorld& world, const Instance& instance, const SavedPlan* saved);
 
-proto::RunResult runInProcess(const Instance& instance, const Params& params,
-                              const RunOptions& options);
-
+// The file name of a path: what results and records call a map or scenario.
 std::string baseName(const std::string& path);
 
-}  // namespace corca::cli
+}  // namespace corca::io

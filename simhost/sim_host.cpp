@@ -446,7 +446,7 @@ class SimHost {
     const std::string line = io::toJson(result);
     std::cout << line << "\n" << std::flush;
     if (!options_.resultPath.empty()) io::writeTextFile(options_.resultPath, line + "\n");
-    const int code = abort ? dds::kExitRuntime : dds::kExitOk;
+    const int code = abort ? kExitRuntime : kExitOk;
     if (abort) std::cerr << "corca-simhost: error: " << abort->detail << "\n";
     if (record_) record_.reset();  // flushed and closed before leaving
     if (dds::canLeaveNow(options_.process.bus.transport)) dds::leaveNow(code);

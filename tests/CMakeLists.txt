@@ -3,7 +3,7 @@ include(GoogleTest)
 # One binary for every unit test keeps link time low on a 2-core machine.
 file(GLOB CORCA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(corca_unit_tests ${CORCA_UNIT_TESTS})
-target_link_libraries(corca_unit_tests PRIVATE corca_io GTest::gtest_main)
+target_link_libraries(corca_unit_tests PRIVATE corca_io corca_sweep GTest::gtest_main)
 target_compile_definitions(corca_unit_tests PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(corca_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -1,5 +1,10 @@
-# The command line. Everything but main() is a library so the coordinator can reuse the
-# instance loading, parameter flags and planning exactly as `corca run` does them.
+# `corca sweep`'s parts, a library of their own so that the unit tests reach them.
+file(GLOB CORCA_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corca/sweep/*.cpp)
+add_library(corca_sweep STATIC ${CORCA_SWEEP_SOURCES})
+target_link_libraries(corca_sweep PUBLIC corca_flags corca_io)
+
+# The command line. Everything but main() is a library so the tests can link what they exercise;
+# what the DDS processes share with it lives in io/ (the instance, io/flags, io/process).
 file(GLOB CORCA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corca/*.cpp)
 list(REMOVE_ITEM CORCA_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/corca/main.cpp)
 
@@ -17,7 +22,8 @@ add_custom_command(
 add_library(corca_app STATIC ${CORCA_APP_SOURCES} ${CORCA_VIEWER_HEADER})
 target_include_directories(corca_app PUBLIC ${PROJECT_SOURCE_DIR}
                                             ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(corca_app PUBLIC corca_io corca_dds CLI11::CLI11 PkgConfig::CAIRO)
+target_link_libraries(corca_app PUBLIC corca_sweep corca_flags corca_process corca_io corca_dds CLI11::CLI11
+                                       PkgConfig::CAIRO)
 # `corca report` runs tools/report/report.py from this source tree unless told otherwise.
 target_compile_definitions(corca_app PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,8 +1,9 @@
 #include "common/config/params.h"
 
 #include <array>
-#include <cmath>
 #include <utility>
+
+#include "common/config/param_table.h"
 
 namespace corca {
 namespace {
@@ -15,10 +16,6 @@ constexpr std::array<std::pair<Algorithm, const char*>, 6> kAlgorithmNames = {{
     {Algorithm::kLnsOrca, "lns-orca"},
     {Algorithm::kCorcaNoDrift, "corca-nodrift"},
 }};
-
-bool positiveFinite(double v) {
-  return std::isfinite(v) && v > 0.0;
-}
 
 }  // namespace
 
@@ -41,35 +38,16 @@ double defaultWallHorizon(Algorithm a) {
                                                             : kGuidedWallHorizon;
 }
 
+std::string algorithmNames() {
+  std::string names;
+  for (const auto& [algo, name] : kAlgorithmNames)
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
+}
+
 std::optional<std::string> checkParams(const Params& p) {
-  if (!positiveFinite(p.radius)) return "radius: must be a positive number";
-  if (!(std::isfinite(p.safetyMargin) && p.safetyMargin >= 0.0))
-    return "safety_margin: must be zero or positive";
-  if (!positiveFinite(p.maxSpeed)) return "max_speed: must be a positive number";
-  if (!positiveFinite(p.dt)) return "dt: must be a positive number";
-  if (!positiveFinite(p.observationRange)) return "observation_range: must be a positive number";
-  if (p.maxNeighbours < 0) return "max_neighbours: must be zero or positive";
-  if (!positiveFinite(p.timeHorizon)) return "time_horizon: must be a positive number";
-  if (!positiveFinite(p.wallHorizon())) return "time_horizon_obst: must be a positive number";
-  if (!positiveFinite(p.obstacleRange)) return "obstacle_range: must be a positive number";
-  if (!positiveFinite(p.goalTolerance)) return "goal_tolerance: must be a positive number";
-  if (!positiveFinite(p.waypointTolerance)) return "waypoint_tolerance: must be a positive number";
-  if (!(std::isfinite(p.corridorApproach) && p.corridorApproach >= 0.0))
-    return "corridor_approach: must be zero or positive";
-  if (!(std::isfinite(p.driftAlpha) && p.driftAlpha > 0.0 && p.driftAlpha < 1.0))
-    return "drift_alpha: must be in (0, 1)";
-  if (!(std::isfinite(p.expansionReach) && p.expansionReach >= 0.0))
-    return "expansion_reach: must be zero or positive";
-  if (!(std::isfinite(p.corridorBatchLimit) && p.corridorBatchLimit >= 0.0))
-    return "corridor_batch_limit: must be zero or positive";
-  if (p.mapfStallWindow <= 0) return "mapf_stall_window: must be positive";
-  if (!(std::isfinite(p.mapfStallSpeed) && p.mapfStallSpeed >= 0.0))
-    return "mapf_stall_speed: must be zero or positive";
-  if (p.maxSteps <= 0) return "max_steps: must be positive";
-  if (p.stallWindow <= 0) return "stall_window: must be positive";
-  if (!(std::isfinite(p.stallSpeed) && p.stallSpeed >= 0.0))
-    return "stall_speed: must be zero or positive";
-  if (!positiveFinite(p.cellSize)) return "cell_size: must be a positive number";
+  for (const ParamInfo& info : paramTable())
+    if (auto problem = checkParam(p, info)) return problem;
   if (2.0 * p.velocityRadius() >= p.cellSize)
     return "safety_margin: radius plus safety margin must be below half the cell size, or one-cell "
            "passages close";

@@ -1,5 +1,6 @@
 // Every tunable of a run, with the paper's settings as defaults (Experiment section,
-// Benchmarking). The io layer fills it from flags or a config file and echoes it into results.
+// Benchmarking). The io layer fills it from flags or a config file and echoes it into results;
+// each field's config name, range, unit and meaning are in param_table.h, its one row there.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,8 @@ enum class Algorithm { kOrca, kOrcaMapf, kCorca, kCorcaMapf, kLnsOrca, kCorcaNoD
 
 const char* algorithmName(Algorithm a);
 std::optional<Algorithm> parseAlgorithm(const std::string& name);
+// Every algorithm's name, comma-separated, in the order of the enum.
+std::string algorithmNames();
 
 // The agent-obstacle ORCA horizon an algorithm runs with unless told otherwise. ORCA* and
 // ORCA*-MAPF keep the public baseline's 33 s. The guidance-following family (C-ORCA* and its
@@ -73,7 +76,8 @@ struct Params {
   double wallHorizon() const { return timeHorizonObst.value_or(defaultWallHorizon(algorithm)); }
 };
 
-// First violated rule as "field: reason", or nullopt when every value is usable.
+// First violated rule as "field: reason", or nullopt when every value is usable: each field's
+// range (param_table.h), then that radius plus margin leaves one-cell passages open.
 std::optional<std::string> checkParams(const Params& p);
 
 }  // namespace corca

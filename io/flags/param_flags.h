@@ -1,31 +1,32 @@
-// Flags for every run parameter (common/config/params.h). Precedence: defaults, then the
-// --config file, then flags given on the command line.
+// A flag for every run parameter, made from the parameter table (common/config/param_table.h).
+// Precedence: defaults, then the --config file, then flags given on the command line.
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include "common/config/params.h"
 
-namespace corca::cli {
+namespace corca::flags {
 
 class ParamFlags {
  public:
+  ParamFlags();
   void addTo(CLI::App& app);
-  // Throws InputError on a bad value (named by its flag) or a bad config file.
+  // Throws InputError on a bad config file, UsageError on a bad flag value (named by its flag).
   Params resolve() const;
-  bool algorithmGiven() const { return algo_.has_value(); }
+  bool algorithmGiven() const;
 
  private:
+  // A flag's value as given, typed like its Params member (an algorithm as its name).
+  using Value = std::variant<std::optional<std::string>, std::optional<double>, std::optional<int>,
+                             std::optional<std::int64_t>, std::optional<std::uint32_t>>;
   std::string configPath_;
-  std::optional<std::string> algo_;
-  std::optional<double> radius_, safetyMargin_, maxSpeed_, dt_, observationRange_, timeHorizon_,
-      timeHorizonObst_, obstacleRange_, goalTolerance_, waypointTolerance_, stallSpeed_, cellSize_,
-      corridorApproach_, driftAlpha_, expansionReach_, corridorBatchLimit_, mapfStallSpeed_;
-  std::optional<int> maxNeighbours_, stallWindow_, mapfStallWindow_;
-  std::optional<std::int64_t> maxSteps_;
-  std::optional<std::uint32_t> seed_;
+  std::vector<Value> values_;  // one per table row; sized once, so the flags' bindings hold
 };
 
-}  // namespace corca::cli
+}  // namespace corca::flags

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -401,11 +402,13 @@ TEST(Run, CorcaScenarioFormat) {
   EXPECT_TRUE(contains(r.out, "\"scen\":\"tiny.scenario\"")) << r.describe();
 }
 
-// Every long flag that `corca run` registers: its own (cmd_run.cpp) and the run parameters
-// (param_flags.cpp), read from the sources so a newly added flag is covered too.
+// Every long flag that `corca run` registers: its own (cmd_run.cpp), the instance's and --config
+// (io/flags/), and one per row of the parameter table (common/config/param_table.cpp), read from
+// the sources so a newly added flag is covered too.
 std::vector<std::string> runFlagsInSource() {
   std::vector<std::string> flags;
-  for (const char* file : {"tools/corca/cmd_run.cpp", "tools/corca/param_flags.cpp"}) {
+  for (const char* file :
+       {"tools/corca/cmd_run.cpp", "io/flags/instance_flags.cpp", "io/flags/param_flags.cpp"}) {
     const std::string text = readAll(std::filesystem::path(CORCA_SOURCE_DIR) / file);
     for (const std::string call : {"add_option(\"", "add_flag(\""}) {
       for (auto at = text.find(call); at != std::string::npos; at = text.find(call, at + 1)) {
@@ -415,6 +418,15 @@ std::vector<std::string> runFlagsInSource() {
         flags.push_back(text.substr(begin, end - begin));
       }
     }
+  }
+  const std::string table =
+      readAll(std::filesystem::path(CORCA_SOURCE_DIR) / "common/config/param_table.cpp");
+  const std::string row = "\", &Params::";
+  for (auto at = table.find(row); at != std::string::npos; at = table.find(row, at + 1)) {
+    const auto begin = table.rfind("{\"", at) + 2;
+    std::string flag = "--" + table.substr(begin, at - begin);
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    flags.push_back(flag);
   }
   return flags;
 }
@@ -449,7 +461,7 @@ TEST(Run, HelpMentionsEveryFlag) {
                                     "--seed",
                                     "--help"};
   const std::vector<std::string> fromSource = runFlagsInSource();
-  EXPECT_GE(fromSource.size(), 20u);
+  EXPECT_GE(fromSource.size(), 30u);
   flags.insert(flags.end(), fromSource.begin(), fromSource.end());
   for (const std::string& flag : flags) {
     // Followed by a blank, a comma or '=' so "--record" is not found inside "--record-every".

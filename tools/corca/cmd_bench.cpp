@@ -8,9 +8,9 @@
 #include <numeric>
 
 #include "common/engine/simulation.h"
-#include "tools/corca/command.h"
 #include "io/flags/param_flags.h"
 #include "io/instance.h"
+#include "tools/corca/command.h"
 
 namespace corca::cli {
 namespace {
@@ -21,7 +21,7 @@ struct BenchFlags {
   std::vector<int> agents{50, 200, 1000};
   std::int64_t steps = 2000;
   int repeats = 1;
-  ParamFlags params;
+  flags::ParamFlags params;
 };
 
 long peakRssKb() {
@@ -53,7 +53,7 @@ Command addBenchCommand(CLI::App& parent) {
     std::printf("%-28s %-8s %7s %7s %12s %12s %12s\n", "map", "algo", "agents", "steps",
                 "us/agent-step", "ms/step", "peak_rss_MB");
     for (int n : flags->agents) {
-      const Instance instance = loadInstance(flags->map, flags->scen, n, params);
+      const io::Instance instance = io::loadInstance(flags->map, flags->scen, n, params);
       auto world = std::make_shared<const StaticWorld>(instance.grid, params);
       double best = 1e300;
       std::int64_t stepsRun = 0;
@@ -70,7 +70,7 @@ Command addBenchCommand(CLI::App& parent) {
         best = std::min(best, total);
       }
       const double perStep = best / static_cast<double>(std::max<std::int64_t>(1, stepsRun));
-      std::printf("%-28s %-8s %7d %7lld %12.3f %12.4f %12.1f\n", baseName(flags->map).c_str(),
+      std::printf("%-28s %-8s %7d %7lld %12.3f %12.4f %12.1f\n", io::baseName(flags->map).c_str(),
                   algorithmName(params.algorithm), n, static_cast<long long>(stepsRun),
                   1e6 * perStep / n, 1e3 * perStep, peakRssKb() / 1024.0);
     }

@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "common/map/gap_instances.h"
+#include "io/instance.h"
 #include "io/map_files.h"
 #include "tools/corca/command.h"
-#include "io/instance.h"
 
 namespace corca::cli {
 namespace {
@@ -30,17 +30,17 @@ Command addGenGapCommand(CLI::App& parent) {
       ->check(CLI::ExistingFile)
       ->capture_default_str();
   c.app->add_option("--agents", flags->agents, "Agents per instance file")
-      ->check(kPositiveInteger)
+      ->check(flags::kPositiveInteger)
       ->capture_default_str();
   c.app->add_option("--instances", flags->instances, "Number of instance files")
-      ->check(kPositiveInteger)
+      ->check(flags::kPositiveInteger)
       ->capture_default_str();
   c.app->add_option("--seed", flags->seed, "Instance i uses seed + i - 1")->capture_default_str();
   c.app->add_option("--out-dir", flags->outDir, "Directory for <map>-<i>.scen")
       ->capture_default_str();
   c.run = [flags] {
     const Grid grid = io::loadMapFile(flags->map, 1.0);
-    const std::string mapName = baseName(flags->map);
+    const std::string mapName = io::baseName(flags->map);
     const std::string stem = mapName.substr(0, mapName.rfind('.'));
     std::filesystem::create_directories(flags->outDir);
     for (int i = 1; i <= flags->instances; ++i) {

@@ -3,7 +3,6 @@
 // isolated on their own domain. Prints the sim host's result; Ctrl-C stops every child.
 #include <google/protobuf/text_format.h>
 #include <google/protobuf/util/json_util.h>
-#include <signal.h>
 #include <spdlog/fmt/fmt.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -14,19 +13,22 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "common/config/behaviour.h"
 #include "dds/bus_flags.h"
 #include "io/config_io.h"
+#include "io/flags/instance_flags.h"
+#include "io/flags/param_flags.h"
+#include "io/instance.h"
 #include "io/map_files.h"
 #include "io/plan_io.h"
+#include "io/process/stop_signals.h"
 #include "io/result_io.h"
 #include "tools/corca/command.h"
-#include "io/flags/param_flags.h"
 #include "tools/corca/process_group.h"
 #include "tools/corca/render.h"
-#include "io/instance.h"
 
 namespace corca::cli {
 namespace {
@@ -34,14 +36,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::atomic<int> launchSignal{0};
-extern "C" void onLaunchSignal(int signal) {
-  launchSignal.store(signal);
-}
-
 struct LaunchFlags {
-  InstanceFlags instance;
-  ParamFlags params;
+  flags::InstanceFlags instance;
+  flags::ParamFlags params;
   dds::ProcessFlags process;
   std::string plan;
   int agentsPerProcess = 1;
@@ -103,11 +100,11 @@ class Launch {
   int run() {
     const auto launched = Clock::now();
     const Params params = flags_.params.resolve();
-    const Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
+    const io::Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
     if (!flags_.plan.empty()) {
       // A plan for another instance is refused here too, not after the fleet has started.
-      const SavedPlan saved{flags_.plan, io::readPlanFile(flags_.plan)};
-      planInstance(StaticWorld(instance.grid, params), instance, &saved);
+      const io::SavedPlan saved{flags_.plan, io::readPlanFile(flags_.plan)};
+      io::planInstance(StaticWorld(instance.grid, params), instance, &saved);
     }
     const auto agents = static_cast<int>(instance.scenario.agents.size());
     makeLogDir();
@@ -143,7 +140,8 @@ class Launch {
     }
     if (flags_.tolerateLoss) simhost.push_back("--tolerate-loss");
 
-    installSignals();
+    // From here on Ctrl-C stops the children rather than orphaning their DDS state.
+    signals_.emplace();
     names_.push_back("corca-coordinator");
     group_.start(withBus(coordinator), (logs_ / "coordinator.out").string(),
                  (logs_ / "coordinator.log").string());
@@ -173,11 +171,11 @@ class Launch {
     long peakRssKb = 0;
     double cpuSeconds = 0.0;  // sim host and agents: the load-independent cost of the run
     while (group_.running() > 0) {
-      if (launchSignal != 0) {
+      if (process::StopSignals::stopped()) {
         group_.stopAll(std::chrono::milliseconds(3000));
         std::fprintf(stderr, "corca: launch interrupted; every process stopped\n");
         cleanup();
-        return 130;
+        return kExitInterrupted;
       }
       auto exit = group_.waitAny(std::chrono::milliseconds(50));
       if (!exit) continue;
@@ -266,14 +264,6 @@ class Launch {
     logs_ = pattern;
   }
 
-  void installSignals() {
-    struct sigaction action {};
-    action.sa_handler = onLaunchSignal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
-  }
-
   void cleanup() {
     // A child killed outright cannot remove its shared-memory segments; Fast DDS's own tool
     // removes those nobody holds any more.
@@ -291,6 +281,7 @@ class Launch {
   std::vector<std::string> names_;
   fs::path logs_;
   bool keepLogs_ = false;
+  std::optional<process::StopSignals> signals_;
 };
 
 }  // namespace
@@ -304,7 +295,7 @@ Command addLaunchCommand(CLI::App& parent) {
   c.app
       ->add_option("--agents-per-process", flags->agentsPerProcess,
                    "Agents hosted by each agent process (1: one process per robot)")
-      ->check(kPositiveInteger);
+      ->check(flags::kPositiveInteger);
   c.app->add_option("--plan", flags->plan, "Hand out this `corca plan` file instead of planning")
       ->check(CLI::ExistingFile);
   auto* realtime =
@@ -318,7 +309,7 @@ Command addLaunchCommand(CLI::App& parent) {
   c.app->add_option("--result", flags->resultPath, "Also write the result JSON to this file");
   c.app->add_option("--record", flags->record, "Write the run record here (the sim host's)");
   c.app->add_option("--record-every", flags->recordEvery, "Record one frame every K steps (1)")
-      ->check(kPositiveInteger);
+      ->check(flags::kPositiveInteger);
   c.app->add_option("--picture", flags->picture, "Draw the run (.png or .svg) from its record");
   c.app->add_option("--logs", flags->logDir,
                     "Keep every process's log in this directory (default: a temporary one, "

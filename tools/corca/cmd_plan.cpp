@@ -3,18 +3,19 @@
 #include <chrono>
 #include <cstdio>
 
-#include "io/plan_io.h"
-#include "tools/corca/command.h"
+#include "io/flags/instance_flags.h"
 #include "io/flags/param_flags.h"
 #include "io/instance.h"
+#include "io/plan_io.h"
+#include "tools/corca/command.h"
 
 namespace corca::cli {
 namespace {
 
 struct PlanFlags {
-  InstanceFlags instance;
+  flags::InstanceFlags instance;
   std::string out;
-  ParamFlags params;
+  flags::ParamFlags params;
 };
 
 }  // namespace
@@ -30,14 +31,15 @@ Command addPlanCommand(CLI::App& parent) {
   flags->params.addTo(*c.app);
   c.run = [flags] {
     const Params params = flags->params.resolve();
-    const Instance instance = flags->instance.load(params);
+    const io::Instance instance = flags->instance.load(params);
     const auto start = std::chrono::steady_clock::now();
     const FleetPlan plan = preprocess(StaticWorld(instance.grid, params), instance.scenario.agents);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    io::writePlanFile(flags->out,
-                      io::toPlanFile(plan, params, instance.grid, instance.scenario.agents,
-                                     baseName(instance.mapPath), baseName(instance.scenPath)));
+    io::writePlanFile(
+        flags->out,
+        io::toPlanFile(plan, params, instance.grid, instance.scenario.agents,
+                       io::baseName(instance.mapPath), io::baseName(instance.scenPath)));
     std::printf("wrote %s: %zu agents, %s, planned in %.3f s", flags->out.c_str(),
                 plan.agents.size(), algorithmName(params.algorithm), seconds);
     if (plan.guidance.used) {

@@ -59,10 +59,10 @@ Command addReplayCommand(CLI::App& parent) {
     if (endsWith(*out, ".png") || endsWith(*out, ".svg")) {
       renderRecord(*record, *out, RenderOptions{*frame, *trails});
     } else if (endsWith(*out, ".html") || endsWith(*out, ".htm")) {
-      if (*frame >= 0) throw UsageError("--frame is for a .png or .svg output, not a page");
+      if (*frame >= 0) throw flags::UsageError("--frame is for a .png or .svg output, not a page");
       writeReplayPage(*record, *out, *budget);
     } else {
-      throw UsageError("output must end in .html, .png or .svg: " + *out);
+      throw flags::UsageError("output must end in .html, .png or .svg: " + *out);
     }
     std::printf("wrote %s\n", out->c_str());
     return kExitOk;

@@ -5,26 +5,27 @@
 #include <filesystem>
 #include <iostream>
 
+#include "io/flags/instance_flags.h"
+#include "io/flags/param_flags.h"
 #include "io/map_files.h"
 #include "io/plan_io.h"
 #include "io/result_io.h"
 #include "tools/corca/command.h"
-#include "io/flags/param_flags.h"
 #include "tools/corca/render.h"
-#include "io/instance.h"
+#include "tools/corca/run_in_process.h"
 
 namespace corca::cli {
 namespace {
 
 struct RunFlags {
-  InstanceFlags instance;
+  flags::InstanceFlags instance;
   bool json = false;
   std::string record;
   int recordEvery = 1;
   std::string picture;
   std::string resultPath;
   std::string plan;
-  ParamFlags params;
+  flags::ParamFlags params;
 };
 
 void printSummary(const proto::RunResult& r) {
@@ -50,7 +51,7 @@ Command addRunCommand(CLI::App& parent) {
   c.app->add_option("--record", flags->record,
                     "Write the run record (length-delimited Protobuf) here");
   c.app->add_option("--record-every", flags->recordEvery, "Record one frame every K steps (1)")
-      ->check(kPositiveInteger);
+      ->check(flags::kPositiveInteger);
   c.app->add_option("--picture", flags->picture, "Draw the run (.png or .svg) from its record");
   c.app->add_option("--result", flags->resultPath, "Also write the result JSON to this file");
   c.app
@@ -62,11 +63,11 @@ Command addRunCommand(CLI::App& parent) {
     Params params = flags->params.resolve();
     RunOptions options;
     if (!flags->plan.empty()) {
-      options.plan = SavedPlan{flags->plan, io::readPlanFile(flags->plan)};
+      options.plan = io::SavedPlan{flags->plan, io::readPlanFile(flags->plan)};
       const auto algo = parseAlgorithm(options.plan->file.config().algo());
       if (algo && !flags->params.algorithmGiven()) params.algorithm = *algo;
     }
-    const Instance instance = flags->instance.load(params);
+    const io::Instance instance = flags->instance.load(params);
     options.recordPath = flags->record;
     options.recordEvery = flags->recordEvery;
     std::string scratchRecord;

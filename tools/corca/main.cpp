@@ -20,21 +20,20 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitUsage;
+    return corca::flags::exitAfterParse(app, e);
   }
   try {
     for (Command& c : commands)
       if (c.app->parsed()) return c.run();
-  } catch (const UsageError& e) {
+  } catch (const corca::flags::UsageError& e) {
     std::cerr << "corca: usage error: " << e.what() << "\n";
-    return kExitUsage;
+    return corca::kExitUsage;
   } catch (const corca::InputError& e) {
     std::cerr << "corca: error: " << e.what() << "\n";
-    return kExitInvalidInput;
+    return corca::kExitInvalidInput;
   } catch (const std::exception& e) {
     std::cerr << "corca: runtime error: " << e.what() << "\n";
-    return kExitRuntime;
+    return corca::kExitRuntime;
   }
-  return kExitUsage;
+  return corca::kExitUsage;
 }

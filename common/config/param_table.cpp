@@ -29,8 +29,8 @@ const std::array<ParamInfo, 23> kParams = {{
      "nearest neighbours considered"},
     {"time_horizon", &Params::timeHorizon, R::kPositive, "s", "agent-agent ORCA horizon"},
     {"time_horizon_obst", &Params::timeHorizonObst, R::kPositive, "s",
-     "agent-obstacle ORCA horizon; unset: 33 for orca and orca-mapf (the public baseline's), 5 "
-     "for the others",
+     "agent-obstacle ORCA horizon; unset: 33 s for orca and orca-mapf (the public baseline's), "
+     "5 s for the others",
      defaultWallHorizonOf},
     {"obstacle_range", &Params::obstacleRange, R::kPositive, "m",
      "obstacle segments farther than this are ignored"},

@@ -16,8 +16,10 @@ namespace {
 std::string helpText(const ParamInfo& info) {
   std::string text = info.meaning;
   if (info.range == ParamRange::kAlgorithm) text += ": " + rangeText(info);
-  if (*info.unit != '\0') text += std::string(", ") + info.unit;
-  text += " (" + valueText(Params{}, info) + ")";
+  // The default, with its unit: "(0.3 m)".
+  const std::string value = valueText(Params{}, info);
+  const bool unitless = *info.unit == '\0' || value == "unset";
+  text += " (" + value + (unitless ? "" : std::string(" ") + info.unit) + ")";
   text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
   return text;
 }

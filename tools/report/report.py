@@ -20,7 +20,7 @@ import os
 import sys
 from collections import defaultdict
 
-# Exit codes of the corca command line (tools/corca/command.h).
+# Exit codes of the corca command line (io/process/exit_codes.h, docs/cli.md).
 EXIT_USAGE, EXIT_INPUT, EXIT_RUNTIME = 2, 3, 4
 
 MAIN_ALGOS = ["orca", "orca-mapf", "corca", "corca-mapf"]

@@ -1,4 +1,4 @@
-#include "tools/corca/run_instance.h"
+#include "tools/corca/run_in_process.h"
 
 #include <time.h>
 
@@ -6,15 +6,10 @@
 #include <optional>
 
 #include "common/engine/simulation.h"
-#include "common/map/input_error.h"
-#include "common/map/validate.h"
-#include "io/config_io.h"
-#include "io/map_files.h"
 #include "io/plan_io.h"
 #include "io/record_io.h"
 #include "io/result_io.h"
 #include "io/run_recorder.h"
-#include "tools/corca/command.h"
 
 namespace corca::cli {
 namespace {
@@ -57,48 +52,12 @@ class SolveTimer : public SolveObserver {
 
 }  // namespace
 
-std::string baseName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-Instance loadInstance(const std::string& mapPath, const std::string& scenPath, int agents,
-                      const Params& params) {
-  Instance instance;
-  instance.mapPath = mapPath;
-  instance.scenPath = scenPath;
-  instance.grid = io::loadMapFile(mapPath, params.cellSize);
-  instance.scenario = takeFirstAgents(io::loadScenarioFile(scenPath, params.cellSize), agents);
-  validateInstance(instance.grid, instance.scenario, params.radius, baseName(mapPath));
-  return instance;
-}
-
-void InstanceFlags::addTo(CLI::App& app) {
-  app.add_option("--map", map, "MovingAI .map file")->required()->check(CLI::ExistingFile);
-  app.add_option("--scen", scen, "MovingAI .scen or corca .scenario file")
-      ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("--agents", agents, "Number of agents: the first N of the scenario")
-      ->required()
-      ->check(kPositiveInteger);
-}
-
-FleetPlan planInstance(const StaticWorld& world, const Instance& instance, const SavedPlan* saved) {
-  if (!saved) return preprocess(world, instance.scenario.agents);
-  const char* algo = algorithmName(world.params.algorithm);
-  if (saved->file.config().algo() != algo) {
-    throw InputError(saved->path, 0,
-                     "plan was made for --algo " + saved->file.config().algo() + ", not " + algo);
-  }
-  return io::fromPlanFile(saved->file, saved->path, instance.grid, instance.scenario.agents,
-                          baseName(instance.mapPath));
-}
-
-proto::RunResult runInProcess(const Instance& instance, const Params& params,
+proto::RunResult runInProcess(const io::Instance& instance, const Params& params,
                               const RunOptions& options) {
   const auto planStart = Clock::now();
   auto world = std::make_shared<const StaticWorld>(instance.grid, params);
-  const FleetPlan plan = planInstance(*world, instance, options.plan ? &*options.plan : nullptr);
+  const FleetPlan plan =
+      io::planInstance(*world, instance, options.plan ? &*options.plan : nullptr);
   Simulation sim(world, instance.scenario.agents, plan);
   const double planSeconds = secondsSince(planStart);
   const bool fallback = behaviourOf(params.algorithm).fallback;
@@ -109,8 +68,8 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
   io::FrameEncoder encoder;
   if (!options.recordPath.empty()) {
     record.emplace(options.recordPath,
-                   io::recordHeader(baseName(instance.mapPath), baseName(instance.scenPath), *world,
-                                    instance.scenario.agents, plan, options.recordEvery));
+                   io::recordHeader(io::baseName(instance.mapPath), io::baseName(instance.scenPath),
+                                    *world, instance.scenario.agents, plan, options.recordEvery));
     record->write(encoder.encode(sim.steps(), recordedAgents(sim), sim.monitor(), fallback));
   }
 
@@ -131,8 +90,8 @@ proto::RunResult runInProcess(const Instance& instance, const Params& params,
   }
 
   proto::RunResult result =
-      io::makeResult({baseName(instance.mapPath), baseName(instance.scenPath), "inprocess"}, params,
-                     sim.monitor());
+      io::makeResult({io::baseName(instance.mapPath), io::baseName(instance.scenPath), "inprocess"},
+                     params, sim.monitor());
   result.set_plan_s(planSeconds);
   if (plan.guidance.used) {
     *result.mutable_guidance() = io::toProto(plan.guidance);

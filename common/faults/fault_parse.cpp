@@ -9,6 +9,18 @@
 namespace corca::faults {
 namespace {
 
+// Strings joined by appending: GCC 12 at -O3 warns falsely (-Wrestrict) on "literal" + string.
+template <typename... Parts>
+std::string cat(const Parts&... parts) {
+  std::string out;
+  (out.append(parts), ...);
+  return out;
+}
+
+std::string quoted(std::string_view text, std::string_view rest) {
+  return cat("'", text, "'", rest);
+}
+
 std::vector<std::string_view> split(std::string_view s, char by) {
   std::vector<std::string_view> parts;
   for (;;) {
@@ -32,7 +44,7 @@ class TokenReader {
     double v = 0.0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v))
-      fail("'" + std::string(s) + "' is not a number");
+      fail(quoted(s, " is not a number"));
     return v;
   }
 
@@ -40,10 +52,10 @@ class TokenReader {
     std::int64_t v = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || ec != std::errc() || end != s.data() + s.size())
-      fail("'" + std::string(s) + "' is not a whole number");
+      fail(quoted(s, " is not a whole number"));
     if (v < lo || v > hi)
-      fail(std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
-           "]");
+      fail(cat(std::to_string(v), " is outside [", std::to_string(lo), ", ", std::to_string(hi),
+               "]"));
     return v;
   }
 
@@ -79,8 +91,9 @@ class TokenReader {
                                        std::size_t most) const {
     std::vector<std::string_view> f = split(value, '/');
     if (f.size() < least || f.size() > most)
-      fail("expects " + std::to_string(least) +
-           (least == most ? "" : " to " + std::to_string(most)) + " values joined by '/'");
+      fail(cat("expects ", std::to_string(least),
+               least == most ? std::string() : cat(" to ", std::to_string(most)),
+               " values joined by '/'"));
     return f;
   }
 
@@ -163,10 +176,11 @@ void readToken(std::string_view token, FaultSpec& spec) {
     spec.seed =
         static_cast<std::uint64_t>(r.integer(value, 0, std::numeric_limits<std::int64_t>::max()));
   } else if (key == "partition" || key == "seed") {
-    r.fail("'" + std::string(key) + "' applies to every link, not to one");
+    r.fail(quoted(key, " applies to every link, not to one"));
   } else {
-    r.fail("unknown key '" + std::string(key) +
-           "' (latency, jitter, tail, loss, burst, dup, reorder, partition, seed)");
+    r.fail(cat("unknown key ", quoted(key,
+                                      " (latency, jitter, tail, loss, burst, dup, reorder, "
+                                      "partition, seed)")));
   }
 }
 
@@ -183,7 +197,7 @@ std::string agentList(const std::vector<std::int32_t>& ids) {
     while (j + 1 < ids.size() && ids[j + 1] == ids[j] + 1) ++j;
     if (!out.empty()) out += '+';
     out += std::to_string(ids[i]);
-    if (j > i) out += "-" + std::to_string(ids[j]);
+    if (j > i) out.append("-").append(std::to_string(ids[j]));
     i = j + 1;
   }
   return out;
@@ -192,20 +206,20 @@ std::string agentList(const std::vector<std::int32_t>& ids) {
 void describeLink(const LinkFaults& f, const LinkFaults& none, const std::string& prefix,
                   std::vector<std::string>& out) {
   if (f.latency.fixedS != none.latency.fixedS)
-    out.push_back(prefix + "latency=" + num(f.latency.fixedS) + "s");
+    out.push_back(cat(prefix, "latency=", num(f.latency.fixedS), "s"));
   if (f.latency.jitterS != none.latency.jitterS)
-    out.push_back(prefix + "jitter=" + num(f.latency.jitterS) + "s");
+    out.push_back(cat(prefix, "jitter=", num(f.latency.jitterS), "s"));
   if (f.latency.tailScaleS != none.latency.tailScaleS ||
       f.latency.tailShape != none.latency.tailShape)
-    out.push_back(prefix + "tail=" + num(f.latency.tailScaleS) + "s/" + num(f.latency.tailShape));
-  if (f.loss.p != none.loss.p) out.push_back(prefix + "loss=" + num(f.loss.p));
+    out.push_back(cat(prefix, "tail=", num(f.latency.tailScaleS), "s/", num(f.latency.tailShape)));
+  if (f.loss.p != none.loss.p) out.push_back(cat(prefix, "loss=", num(f.loss.p)));
   if (f.loss.goodToBad != none.loss.goodToBad || f.loss.badToGood != none.loss.badToGood ||
       f.loss.lossInBad != none.loss.lossInBad)
-    out.push_back(prefix + "burst=" + num(f.loss.goodToBad) + "/" + num(f.loss.badToGood) + "/" +
-                  num(f.loss.lossInBad));
-  if (f.duplicate != none.duplicate) out.push_back(prefix + "dup=" + num(f.duplicate));
+    out.push_back(cat(prefix, "burst=", num(f.loss.goodToBad), "/", num(f.loss.badToGood), "/",
+                      num(f.loss.lossInBad)));
+  if (f.duplicate != none.duplicate) out.push_back(cat(prefix, "dup=", num(f.duplicate)));
   if (f.reorder != none.reorder || f.reorderS != none.reorderS)
-    out.push_back(prefix + "reorder=" + num(f.reorder) + "/" + num(f.reorderS) + "s");
+    out.push_back(cat(prefix, "reorder=", num(f.reorder), "/", num(f.reorderS), "s"));
 }
 
 }  // namespace
@@ -230,13 +244,13 @@ FaultSpec parseFaultSpec(std::string_view text) {
 
 std::string describe(const FaultSpec& spec) {
   std::vector<std::string> tokens;
-  if (spec.seed != FaultSpec{}.seed) tokens.push_back("seed=" + std::to_string(spec.seed));
+  if (spec.seed != FaultSpec{}.seed) tokens.push_back(cat("seed=", std::to_string(spec.seed)));
   describeLink(spec.all, LinkFaults{}, "", tokens);
   for (const auto& [link, f] : spec.links)
-    describeLink(f, spec.all, std::to_string(link.first) + ">" + std::to_string(link.second) + ":",
-                 tokens);
+    describeLink(f, spec.all,
+                 cat(std::to_string(link.first), ">", std::to_string(link.second), ":"), tokens);
   for (const Partition& p : spec.partitions)
-    tokens.push_back("partition=" + num(p.startS) + "s-" + num(p.endS) + "s/" + agentList(p.side));
+    tokens.push_back(cat("partition=", num(p.startS), "s-", num(p.endS), "s/", agentList(p.side)));
   if (tokens.empty()) return "none";
   std::string out;
   for (const std::string& t : tokens) out += (out.empty() ? "" : ",") + t;

@@ -31,6 +31,10 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_compile_definitions(CORCA_VERSION="${PROJECT_VERSION}")
 
+# Each layer's headers are reachable only through its own target (cmake/CorcaLayers.cmake).
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(CorcaLayers)
+
 add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(io)
@@ -45,3 +49,5 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+corca_write_layers()

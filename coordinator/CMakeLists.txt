@@ -1,3 +1,4 @@
 add_executable(corca-coordinator main.cpp coordinator.cpp)
-target_link_libraries(corca-coordinator PRIVATE corca_dds corca_app)
+target_link_libraries(corca-coordinator PRIVATE corca_dds corca_io corca_app)
+corca_layer(coordinator TARGET corca-coordinator SOURCES coordinator)
 install(TARGETS corca-coordinator RUNTIME DESTINATION bin)

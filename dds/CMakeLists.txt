@@ -1,7 +1,21 @@
 # The Fast DDS adapter: participants, topics and their QoS, the addressing filter, and the
 # conversions between the core's messages and the IDL types. The only library that knows DDS;
 # agent/, coordinator/ and simhost/ are thin processes on top of it.
+
+# The flags every DDS process takes, and the options they fill: no Fast DDS, so that `corca
+# launch` passes them on without linking the adapter.
+set(CORCA_DDS_FLAGS_FILES dds/bus_options.h dds/bus_flags.h dds/bus_flags.cpp)
+add_library(corca_dds_flags STATIC ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp)
+target_link_libraries(corca_dds_flags PUBLIC CLI11::CLI11)
+corca_layer(dds_flags TARGET corca_dds_flags SOURCES ${CORCA_DDS_FLAGS_FILES})
+
 file(GLOB CORCA_DDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM CORCA_DDS_SOURCES ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp)
 add_library(corca_dds STATIC ${CORCA_DDS_SOURCES})
-target_include_directories(corca_dds PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(corca_dds PUBLIC corca_idl corca_io CLI11::CLI11)
+# spdlog is PUBLIC: every DDS process logs through the logger that process_main sets up.
+target_link_libraries(
+  corca_dds
+  PUBLIC corca_dds_flags corca_idl corca_proto corca_map corca_plan corca_protocol corca_world
+         spdlog::spdlog
+  PRIVATE corca_io)
+corca_layer(dds TARGET corca_dds SOURCES dds)

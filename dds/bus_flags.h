@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "dds/participant.h"
+#include "dds/bus_options.h"
 
 namespace corca::dds {
 

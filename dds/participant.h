@@ -23,15 +23,9 @@
 #include <string>
 #include <vector>
 
-namespace corca::dds {
+#include "dds/bus_options.h"
 
-struct BusOptions {
-  int domain = 0;
-  std::string transport = "udp";  // udp (127.0.0.1 only), shm, or profile (Fast DDS XML default)
-  std::string profileFile;        // for transport "profile": the XML file to load
-  double leaseSeconds = 2.0;      // peers give this process up after this long without news
-  std::string name = "corca";
-};
+namespace corca::dds {
 
 // Wakes a thread waiting for data on any of several readers.
 class Wakeup {

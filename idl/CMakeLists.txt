@@ -11,15 +11,18 @@ set(CORCA_IDL_SOURCES
 add_custom_command(
   OUTPUT ${CORCA_IDL_SOURCES}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CORCA_IDL_OUT}
-  # No -typeobject: the addressing filter is ours (dds/audience_filter.h) and needs no type
-  # objects, and Fast DDS 2.9 can crash building remote type objects concurrently in discovery.
+  # No -typeobject: nothing needs type objects (bundles are addressed by one inbox topic per
+  # process, dds/participant.h, not by a content filter), and Fast DDS 2.9 can crash building
+  # remote type objects concurrently in discovery.
   COMMAND ${FASTDDSGEN} -replace -d ${CORCA_IDL_OUT} ${CORCA_IDL}
   DEPENDS ${CORCA_IDL}
   COMMENT "fastddsgen corca_messages.idl"
   VERBATIM)
 
 add_library(corca_idl STATIC ${CORCA_IDL_SOURCES})
+# The output's parent holds nothing but idl/, so it serves as the include root.
 target_include_directories(corca_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(corca_idl PUBLIC fastrtps fastcdr)
 # Generated code is not ours to warn about (and Fast CDR 1.0.26 trips -Wpedantic in C++20).
 target_compile_options(corca_idl PRIVATE -Wno-pedantic -Wno-error -w)
+corca_layer(idl TARGET corca_idl GENERATED idl)

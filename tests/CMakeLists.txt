@@ -3,7 +3,8 @@ include(GoogleTest)
 # One binary for every unit test keeps link time low on a 2-core machine.
 file(GLOB CORCA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(corca_unit_tests ${CORCA_UNIT_TESTS})
-target_link_libraries(corca_unit_tests PRIVATE corca_io GTest::gtest_main)
+target_link_libraries(corca_unit_tests PRIVATE corca_core corca_io GTest::gtest_main)
+corca_layer(unit_tests TARGET corca_unit_tests SOURCES tests/unit)
 target_compile_definitions(corca_unit_tests PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(corca_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -12,7 +13,7 @@ file(GLOB CORCA_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_te
 if(CORCA_CLI_TESTS)
   add_executable(corca_cli_tests ${CORCA_CLI_TESTS})
   target_link_libraries(corca_cli_tests PRIVATE GTest::gtest_main)
-  target_include_directories(corca_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  corca_layer(cli_tests TARGET corca_cli_tests SOURCES tests/cli)
   target_compile_definitions(corca_cli_tests PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      CORCA_BIN="$<TARGET_FILE:corca>")
   add_dependencies(corca_cli_tests corca)
@@ -23,7 +24,8 @@ endif()
 file(GLOB CORCA_DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dds/*_test.cpp)
 if(CORCA_DDS_TESTS AND NOT CORCA_SANITIZE)
   add_executable(corca_dds_tests ${CORCA_DDS_TESTS})
-  target_link_libraries(corca_dds_tests PRIVATE corca_idl corca_core GTest::gtest_main)
+  target_link_libraries(corca_dds_tests PRIVATE corca_idl GTest::gtest_main)
+  corca_layer(dds_tests TARGET corca_dds_tests SOURCES tests/dds)
   gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
 endif()
 
@@ -35,6 +37,8 @@ file(GLOB CORCA_DDS_INTEGRATION_TESTS CONFIGURE_DEPENDS
 if(CORCA_DDS_INTEGRATION_TESTS AND NOT CORCA_SANITIZE)
   add_executable(corca_dds_integration_tests ${CORCA_DDS_INTEGRATION_TESTS})
   target_link_libraries(corca_dds_integration_tests PRIVATE corca_io GTest::gtest_main)
+  corca_layer(dds_integration_tests TARGET corca_dds_integration_tests
+              SOURCES tests/dds_integration)
   target_compile_definitions(
     corca_dds_integration_tests
     PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CORCA_BIN="$<TARGET_FILE:corca>"
@@ -52,3 +56,14 @@ add_test(NAME browser.replay
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_replay_test.sh $<TARGET_FILE:corca>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(browser.replay PROPERTIES LABELS browser TIMEOUT 180)
+
+# The layers (cmake/CorcaLayers.cmake): every #include of the tree points down the declared
+# graph, and the checker itself fails on an include that points up or sideways.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers.includes
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --layers
+                 ${CMAKE_BINARY_DIR}/layers.json --root ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.checker_self_test
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)
+set_tests_properties(layers.includes layers.checker_self_test PROPERTIES LABELS layers)
+add_subdirectory(layers)

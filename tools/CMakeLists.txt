@@ -15,9 +15,13 @@ add_custom_command(
   COMMENT "Embedding the replay viewer page")
 
 add_library(corca_app STATIC ${CORCA_APP_SOURCES} ${CORCA_VIEWER_HEADER})
-target_include_directories(corca_app PUBLIC ${PROJECT_SOURCE_DIR}
-                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(corca_app PUBLIC corca_io corca_dds CLI11::CLI11 PkgConfig::CAIRO)
+target_include_directories(corca_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# `corca launch` needs only the DDS processes' flags: it starts the processes, it joins no bus.
+target_link_libraries(
+  corca_app
+  PUBLIC corca_config corca_map corca_plan corca_proto CLI11::CLI11
+  PRIVATE corca_dds_flags corca_engine corca_io corca_protocol PkgConfig::CAIRO spdlog::spdlog)
+corca_layer(app TARGET corca_app SOURCES tools/corca)
 # `corca report` runs tools/report/report.py from this source tree unless told otherwise.
 target_compile_definitions(corca_app PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

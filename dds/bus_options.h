@@ -1,0 +1,17 @@
+// How a process joins the DDS bus. Plain values, without Fast DDS, so that every process (and
+// `corca launch`, which passes them on) can parse them without compiling all of Fast DDS.
+#pragma once
+
+#include <string>
+
+namespace corca::dds {
+
+struct BusOptions {
+  int domain = 0;
+  std::string transport = "udp";  // udp (127.0.0.1 only), shm, or profile (Fast DDS XML default)
+  std::string profileFile;        // for transport "profile": the XML file to load
+  double leaseSeconds = 2.0;      // peers give this process up after this long without news
+  std::string name = "corca";
+};
+
+}  // namespace corca::dds

@@ -1,5 +1,5 @@
-# The Fast DDS adapter: participants, topics and their QoS, the addressing filter, and the
-# conversions between the core's messages and the IDL types. The only library that knows DDS;
+# The Fast DDS adapter: participants, topics and their QoS, one inbox topic per agent process, and
+# the conversions between the core's messages and the IDL types. The only library that knows DDS;
 # agent/, coordinator/ and simhost/ are thin processes on top of it.
 
 # The flags every DDS process takes, and the options they fill: no Fast DDS, so that `corca

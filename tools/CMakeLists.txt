@@ -2,6 +2,7 @@
 file(GLOB CORCA_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corca/sweep/*.cpp)
 add_library(corca_sweep STATIC ${CORCA_SWEEP_SOURCES})
 target_link_libraries(corca_sweep PUBLIC corca_flags corca_io)
+corca_layer(sweep TARGET corca_sweep SOURCES tools/corca/sweep)
 
 # The command line. Everything but main() is a library so the tests can link what they exercise;
 # what the DDS processes share with it lives in io/ (the instance, io/flags, io/process).
@@ -20,10 +21,17 @@ add_custom_command(
   COMMENT "Embedding the replay viewer page")
 
 add_library(corca_app STATIC ${CORCA_APP_SOURCES} ${CORCA_VIEWER_HEADER})
-target_include_directories(corca_app PUBLIC ${PROJECT_SOURCE_DIR}
-                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(corca_app PUBLIC corca_sweep corca_flags corca_process corca_io corca_dds CLI11::CLI11
-                                       PkgConfig::CAIRO)
+target_include_directories(corca_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# `corca launch` needs only the DDS processes' flags: it starts the processes, it joins no bus.
+target_link_libraries(
+  corca_app
+  PUBLIC corca_config corca_flags corca_map corca_plan corca_proto corca_sweep CLI11::CLI11
+  PRIVATE corca_dds_flags corca_engine corca_io corca_process corca_protocol PkgConfig::CAIRO
+          spdlog::spdlog)
+# Its own files one by one, not the folder: tools/corca/sweep/ is the layer below it.
+file(GLOB CORCA_APP_FILES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/corca/*.h ${CMAKE_CURRENT_SOURCE_DIR}/corca/*.cpp)
+corca_layer(app TARGET corca_app SOURCES ${CORCA_APP_FILES} GENERATED tools/corca/replay_viewer_html.h)
 # `corca report` runs tools/report/report.py from this source tree unless told otherwise.
 target_compile_definitions(corca_app PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -15,6 +15,16 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(CORCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Everything above common/ (io, dds, the CLI, the processes, the tests) compiles as a few large
+# translation units: their files share heavy headers (GoogleTest, CLI11, Protobuf, Fast DDS), and
+# compiling those once per batch instead of once per file is most of a clean build on two cores.
+# The pure core is never batched: its code compiles file by file exactly as written.
+option(CORCA_UNITY "Batch the sources above common/ into few translation units" ON)
+function(corca_unity target)
+  if(CORCA_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror -ffp-contract=off -fno-fast-math)
 if(CORCA_SANITIZE)

@@ -19,3 +19,4 @@ target_link_libraries(
          corca_process corca_protocol corca_world spdlog::spdlog
   PRIVATE corca_io)
 corca_layer(dds TARGET corca_dds SOURCES dds)
+corca_unity(corca_dds)

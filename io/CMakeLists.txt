@@ -30,5 +30,6 @@ target_link_libraries(corca_io PUBLIC corca_config corca_engine corca_map corca_
 file(GLOB CORCA_IO_FILES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 corca_layer(io TARGET corca_io SOURCES ${CORCA_IO_FILES})
+corca_unity(corca_io)
 
 add_subdirectory(flags)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what corca needs on Debian 12 when it is missing, then configures and builds Release
 # into build/. Safe to run again: it installs nothing that is already there.
+# CORCA_SETUP_BUILD=0 installs only (scripts/test.sh builds a tree of its own).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -34,6 +35,7 @@ if [ ! -d tests/browser/node_modules/puppeteer-core ]; then
   (cd tests/browser && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
+if [ "${CORCA_SETUP_BUILD:-1}" = "0" ]; then exit 0; fi
 BUILD_DIR=${CORCA_BUILD_DIR:-build}
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$BUILD_DIR" -j "$(nproc)"

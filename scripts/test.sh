@@ -1,16 +1,40 @@
 #!/usr/bin/env bash
-# Sets up (scripts/setup.sh), then runs the whole test suite through ctest, then builds the unit
-# tests with AddressSanitizer and UndefinedBehaviorSanitizer and runs them too.
-# CORCA_SKIP_SANITIZE=1 skips the sanitizer pass for a quick local run.
+# The whole test suite, as CI runs it (.ci/run): installs what is missing (scripts/setup.sh),
+# builds the whole tree once with AddressSanitizer and UndefinedBehaviorSanitizer into
+# build-asan/, and runs every test through ctest on that build: the unit tests, the command line,
+# DDS (real processes on real Fast DDS), the replay page in a browser and the layer checks. So
+# the sanitizers watch the core, io, the CLI and the DDS processes alike, and the tree is
+# compiled once. Prints the time of each part.
+# CORCA_SKIP_SANITIZE=1 runs the same tests on the Release build in build/ instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+start=$SECONDS
+mark=$SECONDS
+part() {
+  printf 'test.sh: %-34s %4d s\n' "$1" $((SECONDS - mark))
+  mark=$SECONDS
+}
 
-ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 300
+CORCA_SETUP_BUILD=0 bash scripts/setup.sh
+part "set-up (packages)"
 
-if [ "${CORCA_SKIP_SANITIZE:-0}" != "1" ]; then
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCORCA_SANITIZE=ON >/dev/null
-  cmake --build build-asan -j "$(nproc)" --target corca_unit_tests
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$(nproc)" --timeout 600 -L unit
+if [ "${CORCA_SKIP_SANITIZE:-0}" = "1" ]; then
+  dir=build
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+else
+  dir=build-asan
+  # -O1 keeps the instrumented tests quick without the compile time of -O2; -g1 gives the
+  # sanitizers' reports file and line.
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DCORCA_SANITIZE=ON >/dev/null
 fi
+cmake --build "$dir" -j "$(nproc)"
+part "build ($dir)"
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+status=0
+ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" --timeout 300 || status=$?
+part "tests (ctest)"
+printf 'test.sh: %-34s %4d s\n' "total" $((SECONDS - start))
+exit "$status"

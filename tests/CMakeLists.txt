@@ -5,6 +5,7 @@ file(GLOB CORCA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_
 add_executable(corca_unit_tests ${CORCA_UNIT_TESTS})
 target_link_libraries(corca_unit_tests PRIVATE corca_core corca_io corca_sweep GTest::gtest_main)
 corca_layer(unit_tests TARGET corca_unit_tests SOURCES tests/unit)
+corca_unity(corca_unit_tests)
 target_compile_definitions(corca_unit_tests PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(corca_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -14,6 +15,7 @@ if(CORCA_CLI_TESTS)
   add_executable(corca_cli_tests ${CORCA_CLI_TESTS})
   target_link_libraries(corca_cli_tests PRIVATE GTest::gtest_main)
   corca_layer(cli_tests TARGET corca_cli_tests SOURCES tests/cli)
+  corca_unity(corca_cli_tests)
   target_compile_definitions(corca_cli_tests PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      CORCA_BIN="$<TARGET_FILE:corca>")
   add_dependencies(corca_cli_tests corca)
@@ -22,7 +24,7 @@ endif()
 
 # DDS topic types: the generated code builds and carries the core's values exactly.
 file(GLOB CORCA_DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dds/*_test.cpp)
-if(CORCA_DDS_TESTS AND NOT CORCA_SANITIZE)
+if(CORCA_DDS_TESTS)
   add_executable(corca_dds_tests ${CORCA_DDS_TESTS})
   target_link_libraries(corca_dds_tests PRIVATE corca_idl GTest::gtest_main)
   corca_layer(dds_tests TARGET corca_dds_tests SOURCES tests/dds)
@@ -34,11 +36,12 @@ endif()
 # (150-230), so `ctest -j` runs them side by side.
 file(GLOB CORCA_DDS_INTEGRATION_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/dds_integration/*_test.cpp)
-if(CORCA_DDS_INTEGRATION_TESTS AND NOT CORCA_SANITIZE)
+if(CORCA_DDS_INTEGRATION_TESTS)
   add_executable(corca_dds_integration_tests ${CORCA_DDS_INTEGRATION_TESTS})
   target_link_libraries(corca_dds_integration_tests PRIVATE corca_io GTest::gtest_main)
   corca_layer(dds_integration_tests TARGET corca_dds_integration_tests
               SOURCES tests/dds_integration)
+  corca_unity(corca_dds_integration_tests)
   target_compile_definitions(
     corca_dds_integration_tests
     PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CORCA_BIN="$<TARGET_FILE:corca>"
@@ -46,8 +49,15 @@ if(CORCA_DDS_INTEGRATION_TESTS AND NOT CORCA_SANITIZE)
             CORCA_SIMHOST_BIN="$<TARGET_FILE:corca-simhost>"
             CORCA_COORDINATOR_BIN="$<TARGET_FILE:corca-coordinator>")
   add_dependencies(corca_dds_integration_tests corca corca-agent corca-simhost corca-coordinator)
+  # Fast DDS 2.9 frees a reader it allocated as a larger type (RTPSReader's destructor), which
+  # AddressSanitizer reports as a new-delete type mismatch in every process that leaves a
+  # domain: that one check is off for the DDS processes, every other one stays on.
+  set(CORCA_DDS_TEST_ENV "")
+  if(CORCA_SANITIZE)
+    set(CORCA_DDS_TEST_ENV ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0")
+  endif()
   gtest_discover_tests(corca_dds_integration_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS dds TIMEOUT 150)
+                       PROPERTIES LABELS dds TIMEOUT 150 ${CORCA_DDS_TEST_ENV})
 endif()
 
 # The replay viewer in a real headless browser: Debian's chromium driven by puppeteer-core

@@ -3,6 +3,7 @@ file(GLOB CORCA_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corc
 add_library(corca_sweep STATIC ${CORCA_SWEEP_SOURCES})
 target_link_libraries(corca_sweep PUBLIC corca_flags corca_io)
 corca_layer(sweep TARGET corca_sweep SOURCES tools/corca/sweep)
+corca_unity(corca_sweep)
 
 # The command line. Everything but main() is a library so the tests can link what they exercise;
 # what the DDS processes share with it lives in io/ (the instance, io/flags, io/process).
@@ -31,6 +32,7 @@ target_link_libraries(
 # Its own files one by one, not the folder: tools/corca/sweep/ is the layer below it.
 file(GLOB CORCA_APP_FILES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/corca/*.h ${CMAKE_CURRENT_SOURCE_DIR}/corca/*.cpp)
+corca_unity(corca_app)
 corca_layer(app TARGET corca_app SOURCES ${CORCA_APP_FILES} GENERATED tools/corca/replay_viewer_html.h)
 # `corca report` runs tools/report/report.py from this source tree unless told otherwise.
 target_compile_definitions(corca_app PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,7 +8,7 @@
 namespace corca::it {
 namespace {
 
-std::vector<std::string> bus(int domain) {
+std::vector<std::string> fleetBus(int domain) {
   return {"--domain", std::to_string(domain), "--wait-s", "30", "--log-level", "info"};
 }
 
@@ -21,13 +21,13 @@ TEST(Fleet, LateAgentJoinsBeforeTheWaitRunsOut) {
   const Instance instance{"random-64-64-10.map", "random-64-64-10-random-2.scen", 6, "corca", 300};
   const proto::RunResult reference = runInProcess(instance, dir);
   const std::string result = dir / "result.json";
-  Child coordinator(concat(concat({kCoordinator}, instance.args()), bus(kDomain)),
+  Child coordinator(concat(concat({kCoordinator}, instance.args()), fleetBus(kDomain)),
                     dir / "coordinator.out", dir / "coordinator.err");
-  Child simhost(concat({kSimHost, "--result", result}, bus(kDomain)), dir / "simhost.out",
+  Child simhost(concat({kSimHost, "--result", result}, fleetBus(kDomain)), dir / "simhost.out",
                 dir / "simhost.err");
   std::vector<Child> agents;
   const auto agent = [&](int id) {
-    agents.emplace_back(concat({kAgent, "--id", std::to_string(id)}, bus(kDomain)),
+    agents.emplace_back(concat({kAgent, "--id", std::to_string(id)}, fleetBus(kDomain)),
                         dir / ("agent-" + std::to_string(id) + ".out"),
                         dir / ("agent-" + std::to_string(id) + ".err"));
   };

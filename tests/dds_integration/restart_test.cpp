@@ -15,7 +15,7 @@ namespace {
 const Instance kInstance{"random-64-64-10.map", "random-64-64-10-random-1.scen", 6, "corca", 0};
 constexpr int kRestarted = 3;
 
-std::vector<std::string> bus(int domain, double waitSeconds = 30) {
+std::vector<std::string> restartBus(int domain, double waitSeconds = 30) {
   return {"--domain", std::to_string(domain), "--wait-s", std::to_string(waitSeconds), "--lease-s",
           "1",        "--log-level",          "info"};
 }
@@ -24,12 +24,12 @@ class Fleet {
  public:
   Fleet(int domain, const TempDir& dir, const std::vector<std::string>& simHostFlags)
       : domain_(domain), dir_(dir) {
-    coordinator_ = Child(concat(concat({kCoordinator}, kInstance.args()), bus(domain)),
+    coordinator_ = Child(concat(concat({kCoordinator}, kInstance.args()), restartBus(domain)),
                          dir / "coordinator.out", dir / "coordinator.err");
     simhost_ = Child(
         concat(concat({kSimHost, "--realtime", "--speed", "10", "--result", dir / "result.json"},
                       simHostFlags),
-               bus(domain)),
+               restartBus(domain)),
         dir / "simhost.out", dir / "simhost.err");
     agents_.resize(kInstance.agents);
     for (int id = 0; id < kInstance.agents; ++id) startAgent(id, "agent-" + std::to_string(id));
@@ -38,7 +38,7 @@ class Fleet {
   void startAgent(int id, const std::string& tag, double waitSeconds = 30) {
     agents_[static_cast<std::size_t>(id)] =
         Child(concat({kAgent, "--id", std::to_string(id), "--setup-cache", cache(id)},
-                     bus(domain_, waitSeconds)),
+                     restartBus(domain_, waitSeconds)),
               dir_ / (tag + ".out"), dir_ / (tag + ".err"));
   }
 
@@ -128,7 +128,7 @@ TEST(Restart, SecondProcessForHostedAgentsIsRefused) {
   ASSERT_TRUE(fleet.awaitStepping());
   Child duplicate(
       concat({kAgent, "--id", std::to_string(kRestarted), "--setup-cache", fleet.cache(kRestarted)},
-             bus(kDomain, 3)),
+             restartBus(kDomain, 3)),
       dir / "duplicate.out", dir / "duplicate.err");
   EXPECT_EQ(duplicate.exitCode(), 4) << duplicate.stderr_text();
   EXPECT_NE(duplicate.stderr_text().find(
@@ -151,8 +151,9 @@ TEST(Restart, UnreadableSetupCacheIsNamed) {
   TempDir dir("bad-cache");
   const std::string cache = dir / "agent-0.setup";
   std::ofstream(cache) << "not a setup\n";
-  const Output o = runToEnd(concat({kAgent, "--id", "0", "--setup-cache", cache}, bus(kDomain, 3)),
-                            dir, "agent", 30s);
+  const Output o =
+      runToEnd(concat({kAgent, "--id", "0", "--setup-cache", cache}, restartBus(kDomain, 3)), dir,
+               "agent", 30s);
   EXPECT_EQ(o.code, 3) << o.err;
   EXPECT_NE(o.err.find(cache + ": not a corca setup cache"), std::string::npos) << o.err;
 }

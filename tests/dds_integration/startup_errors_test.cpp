@@ -10,7 +10,7 @@
 namespace corca::it {
 namespace {
 
-std::vector<std::string> bus(int domain, double waitSeconds) {
+std::vector<std::string> startupBus(int domain, double waitSeconds) {
   std::ostringstream wait;
   wait << waitSeconds;
   return {"--domain", std::to_string(domain), "--wait-s", wait.str()};
@@ -20,17 +20,18 @@ const Instance kFour{"gap-64-64.map", "gap/gap-64-64-1.scen", 4, "corca", 200};
 
 Child coordinator(const Instance& i, int domain, double wait, const TempDir& dir,
                   const std::vector<std::string>& extra = {}) {
-  return Child(concat(concat(concat({kCoordinator}, i.args()), bus(domain, wait)), extra),
+  return Child(concat(concat(concat({kCoordinator}, i.args()), startupBus(domain, wait)), extra),
                dir / "coordinator.out", dir / "coordinator.err");
 }
 
 Child simhost(int domain, double wait, const TempDir& dir, const std::string& tag = "simhost") {
-  return Child(concat({kSimHost}, bus(domain, wait)), dir / (tag + ".out"), dir / (tag + ".err"));
+  return Child(concat({kSimHost}, startupBus(domain, wait)), dir / (tag + ".out"),
+               dir / (tag + ".err"));
 }
 
 Child agent(int id, int domain, double wait, const TempDir& dir, const std::string& tag = "") {
   const std::string name = "agent-" + std::to_string(id) + tag;
-  return Child(concat({kAgent, "--id", std::to_string(id)}, bus(domain, wait)),
+  return Child(concat({kAgent, "--id", std::to_string(id)}, startupBus(domain, wait)),
                dir / (name + ".out"), dir / (name + ".err"));
 }
 
@@ -138,7 +139,7 @@ TEST(StartupErrors, AgentNotInThePlan) {
             std::string::npos)
       << err;
   // A block that reaches past the plan's end is refused the same way.
-  Child block(concat({kAgent, "--ids", "2-5"}, bus(kDomain, 10)), dir / "block.out",
+  Child block(concat({kAgent, "--ids", "2-5"}, startupBus(kDomain, 10)), dir / "block.out",
               dir / "block.err");
   EXPECT_EQ(block.exitCode(), 4);
   EXPECT_NE(block.stderr_text().find("agents 2-5: not in the plan, which has 4 agents (0-3)"),

@@ -10,16 +10,11 @@
 namespace corca {
 namespace {
 
-Params corcaParams() {
-  Params p;
-  p.algorithm = Algorithm::kCorca;
-  return p;
-}
-
 // An open 7x7 room; the agent stands at the centre of cell (3, 3).
 struct OpenRoom {
   OpenRoom()
-      : world(test::gridFromRows(std::vector<std::string>(7, std::string(7, '.'))), corcaParams()),
+      : world(test::gridFromRows(std::vector<std::string>(7, std::string(7, '.'))),
+              test::corcaParams()),
         here(world.grid.centre({3, 3})) {
     seen.reserve(4);  // add() hands out references into it
   }

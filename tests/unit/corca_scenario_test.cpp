@@ -23,14 +23,8 @@ StopReason runToEnd(const Grid& grid, Algorithm algo, const std::vector<AgentTas
   return sim.monitor().stopReason();
 }
 
-Params corcaParams() {
-  Params p;
-  p.algorithm = Algorithm::kCorca;
-  return p;
-}
-
 std::shared_ptr<const StaticWorld> corcaWorld(const Grid& grid) {
-  return std::make_shared<const StaticWorld>(grid, corcaParams());
+  return std::make_shared<const StaticWorld>(grid, test::corcaParams());
 }
 
 // A neighbour on the move at `position`, heading for `waypoint` along `heading`.
@@ -59,7 +53,7 @@ void deliverOpposite(LocalBus& bus, const Traversal& opening, CorridorToken hold
 struct ParkedInTheOpen {
   explicit ParkedInTheOpen(int rows)
       : world(test::gridFromRows(std::vector<std::string>(rows, std::string(7, '.'))),
-              corcaParams()),
+              test::corcaParams()),
         goal(world.grid.centre({3, 3})),
         agent(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca)) {}
   Decision decide(std::int64_t step, const AgentState& other) {
@@ -140,7 +134,7 @@ TEST(CorcaScenario, AgentParkedOnANeighboursWaypointYields) {
 // way leads through its goal: that took it into the door without a token, in the way of whoever
 // is granted it. It steps aside off the neighbour's line, outside the door.
 TEST(CorcaScenario, AgentParkedAtAMouthYieldsAsideNotIntoTheCorridor) {
-  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const StaticWorld world(test::twoRoomsWithADoor(), test::corcaParams());
   const Vec2 goal = world.grid.centre({5, 3});
   const auto yieldTo = [&](Vec2 from, Vec2 heading) {
     Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
@@ -189,7 +183,7 @@ std::int64_t walkTheMiddleRow(Agent& agent, const StaticWorld& world,
 // coming through. Pushed back into the corridor it came by, it goes out the way it came ahead of
 // an agent coming in through its goal's mouth, and with nobody coming it heads back onto its goal.
 TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsAndGoesOutAheadOfAnEntrant) {
-  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const StaticWorld world(test::twoRoomsWithADoor(), test::corcaParams());
   const Vec2 goal = world.grid.centre({5, 3});
   // Come from the left room through the door, which it claimed, entered and left for its goal.
   const AgentPlan plan = alongTheMiddleRow(world, 5);
@@ -215,7 +209,7 @@ TEST(CorcaScenario, AgentNudgedOffAGoalAtAMouthStillYieldsAndGoesOutAheadOfAnEnt
 // back to the side it entered it from: the tracker is consulted there, not only while a corridor
 // of the plan lies ahead.
 TEST(CorcaScenario, AgentPushedBackThroughTheDoorItPassedClaimsItAgain) {
-  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const StaticWorld world(test::twoRoomsWithADoor(), test::corcaParams());
   const Vec2 goal = world.grid.centre({6, 3});
   const AgentPlan plan = alongTheMiddleRow(world, 6);
   Agent agent(0, goal, plan, behaviourOf(Algorithm::kCorca));
@@ -235,7 +229,7 @@ TEST(CorcaScenario, AgentPushedBackThroughTheDoorItPassedClaimsItAgain) {
 // parked there steps off that axis, on the side away from a neighbour coming at an angle, not off
 // the neighbour's own line, which led across its way.
 TEST(CorcaScenario, AgentParkedAtAMouthStepsOffTheCorridorsAxisAwayFromTheEntrant) {
-  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const StaticWorld world(test::twoRoomsWithADoor(), test::corcaParams());
   const Vec2 goal = world.grid.centre({5, 3});
   Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
   const Vec2 from = world.grid.centre({6, 4});
@@ -250,7 +244,7 @@ TEST(CorcaScenario, AgentParkedAtAMouthStepsOffTheCorridorsAxisAwayFromTheEntran
 // Agents waiting for the door have its mouth, the goal here, as their waypoint, but they are not
 // coming: the agent parked there stays.
 TEST(CorcaScenario, AgentParkedAtAMouthDoesNotYieldToTheAgentsWaitingThere) {
-  const StaticWorld world(test::twoRoomsWithADoor(), corcaParams());
+  const StaticWorld world(test::twoRoomsWithADoor(), test::corcaParams());
   const Vec2 goal = world.grid.centre({5, 3});
   Agent parked(0, goal, AgentPlan{{goal}, {}, {}}, behaviourOf(Algorithm::kCorca));
   AgentState waiting = movingNeighbour(world.grid.centre({6, 2}), goal, Vec2::Zero());

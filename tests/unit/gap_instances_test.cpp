@@ -12,14 +12,13 @@
 #include "common/map/movingai.h"
 #include "common/map/validate.h"
 #include "io/map_files.h"
+#include "tests/unit/test_grids.h"
 
 namespace corca {
 namespace {
 
-const std::string kDataDir = std::string(CORCA_SOURCE_DIR) + "/data/";
-
 Grid gapMap() {
-  return io::loadMapFile(kDataDir + "maps/gap-64-64.map", 1.0);
+  return io::loadMapFile(test::kDataDir + "maps/gap-64-64.map", 1.0);
 }
 
 std::vector<std::string> splitOn(const std::string& s, char sep) {
@@ -52,7 +51,7 @@ TEST(GapInstances, ValidOnTheGapMapAndAlternatingSides) {
   EXPECT_EQ(s.mapName, "gap-64-64.map");
   EXPECT_EQ(s.mapWidth, 64);
   EXPECT_EQ(s.mapHeight, 64);
-  EXPECT_NO_THROW(validateInstance(grid, s, 0.3, kDataDir + "maps/gap-64-64.map"));
+  EXPECT_NO_THROW(validateInstance(grid, s, 0.3, test::kDataDir + "maps/gap-64-64.map"));
   const double wallX = 32.0;
   for (std::size_t i = 0; i < s.agents.size(); ++i) {
     const AgentTask& a = s.agents[i];
@@ -138,8 +137,8 @@ TEST(FormatMovingAiScen, UsesTheGridCellSize) {
 TEST(FormatMovingAiScen, OptimalLengthsMatchTheBenchmark) {
   // The benchmark's column 9 is the octile length without corner cutting; matching it on a map
   // with many narrow doors checks the search rather than the formatting.
-  const Grid grid = io::loadMapFile(kDataDir + "maps/room-32-32-4.map", 1.0);
-  const std::string path = kDataDir + "scens/room-32-32-4-random-1.scen";
+  const Grid grid = io::loadMapFile(test::kDataDir + "maps/room-32-32-4.map", 1.0);
+  const std::string path = test::kDataDir + "scens/room-32-32-4-random-1.scen";
   const Scenario first = takeFirstAgents(io::loadScenarioFile(path, 1.0), 60);
   const std::vector<std::string> ours = splitOn(formatMovingAiScen(first, grid), '\n');
 

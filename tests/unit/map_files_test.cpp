@@ -8,11 +8,10 @@
 #include <string>
 
 #include "common/map/input_error.h"
+#include "tests/unit/test_grids.h"
 
 namespace corca {
 namespace {
-
-const std::string kDataDir = std::string(CORCA_SOURCE_DIR) + "/data/";
 
 // A fresh directory per test so parallel ctest runs never share files.
 class MapFilesTest : public ::testing::Test {
@@ -49,11 +48,11 @@ void expectInputError(const std::function<void()>& f, const std::string& source,
 }
 
 TEST_F(MapFilesTest, LoadsARealMapAndScenario) {
-  const Grid g = io::loadMapFile(kDataDir + "maps/room-32-32-4.map", 0.5);
+  const Grid g = io::loadMapFile(test::kDataDir + "maps/room-32-32-4.map", 0.5);
   EXPECT_EQ(g.width(), 32);
   EXPECT_DOUBLE_EQ(g.cellSize(), 0.5);
-  const Scenario s = io::loadScenarioFile(kDataDir + "scens/room-32-32-4-random-1.scen", 0.5);
-  EXPECT_EQ(s.source, kDataDir + "scens/room-32-32-4-random-1.scen");
+  const Scenario s = io::loadScenarioFile(test::kDataDir + "scens/room-32-32-4-random-1.scen", 0.5);
+  EXPECT_EQ(s.source, test::kDataDir + "scens/room-32-32-4-random-1.scen");
   ASSERT_FALSE(s.agents.empty());
   EXPECT_EQ(s.agents[0].start, Vec2(10.75, 7.25));
 }

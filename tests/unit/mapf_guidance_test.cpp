@@ -16,8 +16,6 @@ namespace {
 
 using test::gridFromRows;
 
-const std::string kDataDir = std::string(CORCA_SOURCE_DIR) + "/data/";
-
 bool adjacent(Cell a, Cell b) {
   return std::abs(a.x - b.x) + std::abs(a.y - b.y) == 1;
 }
@@ -156,8 +154,8 @@ struct Benchmark {
 };
 
 Benchmark loadBenchmark(const std::string& map, const std::string& scen, std::size_t agents) {
-  Benchmark b{io::loadMapFile(kDataDir + "maps/" + map, 1.0), {}, {}};
-  const Scenario scenario = io::loadScenarioFile(kDataDir + "scens/" + scen, 1.0);
+  Benchmark b{io::loadMapFile(test::kDataDir + "maps/" + map, 1.0), {}, {}};
+  const Scenario scenario = io::loadScenarioFile(test::kDataDir + "scens/" + scen, 1.0);
   for (std::size_t i = 0; i < agents && i < scenario.agents.size(); ++i) {
     b.starts.push_back(b.grid.cellAt(scenario.agents[i].start));
     b.goals.push_back(b.grid.cellAt(scenario.agents[i].goal));

@@ -12,12 +12,6 @@ namespace {
 
 using test::gridFromRows;
 
-std::vector<int> ids(const Grid& grid, const std::vector<Cell>& cells) {
-  std::vector<int> out;
-  for (const Cell& c : cells) out.push_back(grid.index(c));
-  return out;
-}
-
 // Consecutive configurations are one valid synchronous step apart.
 void expectValidSequence(const MapfGraph& graph, const LacamResult& result,
                          const std::vector<int>& starts, const std::vector<int>& goals) {
@@ -47,8 +41,8 @@ TEST(MapfLacam, SwapsTwoAgentsInACorridorUsingASidePocket) {
       ".....",
   });
   const MapfGraph graph(grid);
-  const std::vector<int> starts = ids(grid, {{0, 1}, {4, 1}});
-  const std::vector<int> goals = ids(grid, {{4, 1}, {0, 1}});
+  const std::vector<int> starts = test::cellIds(grid, {{0, 1}, {4, 1}});
+  const std::vector<int> goals = test::cellIds(grid, {{4, 1}, {0, 1}});
   const DistanceTables dist(graph, goals);
   const LacamResult result = solveLacam(graph, dist, starts, goals, 10000, 1);
   expectValidSequence(graph, result, starts, goals);
@@ -63,8 +57,8 @@ TEST(MapfLacam, LetsAnAgentThroughAnotherOnesGoal) {
       "......",
   });
   const MapfGraph graph(grid);
-  const std::vector<int> starts = ids(grid, {{0, 1}, {2, 1}});
-  const std::vector<int> goals = ids(grid, {{5, 1}, {2, 1}});
+  const std::vector<int> starts = test::cellIds(grid, {{0, 1}, {2, 1}});
+  const std::vector<int> goals = test::cellIds(grid, {{5, 1}, {2, 1}});
   const DistanceTables dist(graph, goals);
   const LacamResult result = solveLacam(graph, dist, starts, goals, 10000, 1);
   expectValidSequence(graph, result, starts, goals);
@@ -73,7 +67,7 @@ TEST(MapfLacam, LetsAnAgentThroughAnotherOnesGoal) {
 TEST(MapfLacam, StartAtGoalIsSolvedAtOnce) {
   const Grid grid = gridFromRows({"..."});
   const MapfGraph graph(grid);
-  const std::vector<int> starts = ids(grid, {{0, 0}, {2, 0}});
+  const std::vector<int> starts = test::cellIds(grid, {{0, 0}, {2, 0}});
   const DistanceTables dist(graph, starts);
   const LacamResult result = solveLacam(graph, dist, starts, starts, 10, 1);
   expectValidSequence(graph, result, starts, starts);
@@ -84,8 +78,8 @@ TEST(MapfLacam, StartAtGoalIsSolvedAtOnce) {
 TEST(MapfLacam, ProvesAPureCorridorSwapImpossible) {
   const Grid grid = gridFromRows({"...."});
   const MapfGraph graph(grid);
-  const std::vector<int> starts = ids(grid, {{0, 0}, {3, 0}});
-  const std::vector<int> goals = ids(grid, {{3, 0}, {0, 0}});
+  const std::vector<int> starts = test::cellIds(grid, {{0, 0}, {3, 0}});
+  const std::vector<int> goals = test::cellIds(grid, {{3, 0}, {0, 0}});
   const DistanceTables dist(graph, goals);
   const LacamResult result = solveLacam(graph, dist, starts, goals, 100000, 1);
   EXPECT_FALSE(result.solved);
@@ -105,8 +99,8 @@ TEST(MapfLacam, StopsAtTheNodeBudget) {
   for (int y = 5; y > 0; --y) ring.push_back({0, y});
   std::vector<Cell> goalCells;
   for (std::size_t i = 0; i < ring.size(); ++i) goalCells.push_back(ring[(i + 10) % ring.size()]);
-  const std::vector<int> starts = ids(grid, ring);
-  const std::vector<int> goals = ids(grid, goalCells);
+  const std::vector<int> starts = test::cellIds(grid, ring);
+  const std::vector<int> goals = test::cellIds(grid, goalCells);
   const DistanceTables dist(graph, goals);
   const LacamResult result = solveLacam(graph, dist, starts, goals, 2, 1);
   EXPECT_FALSE(result.solved);
@@ -125,8 +119,8 @@ TEST(MapfLacam, SameSeedSameSolution) {
     s.push_back({i, 0});
     g.push_back({7 - i, 7});
   }
-  const std::vector<int> starts = ids(grid, s);
-  const std::vector<int> goals = ids(grid, g);
+  const std::vector<int> starts = test::cellIds(grid, s);
+  const std::vector<int> goals = test::cellIds(grid, g);
   const DistanceTables dist(graph, goals);
   const LacamResult a = solveLacam(graph, dist, starts, goals, 10000, 42);
   const LacamResult b = solveLacam(graph, dist, starts, goals, 10000, 42);

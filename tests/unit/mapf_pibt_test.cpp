@@ -14,12 +14,6 @@ namespace {
 
 using test::gridFromRows;
 
-std::vector<int> ids(const Grid& grid, const std::vector<Cell>& cells) {
-  std::vector<int> out;
-  for (const Cell& c : cells) out.push_back(grid.index(c));
-  return out;
-}
-
 // A valid step: everyone stays or moves to a neighbour, no two share a vertex, no two swap.
 void expectValidStep(const MapfGraph& graph, const std::vector<int>& from,
                      const std::vector<int>& to) {
@@ -57,8 +51,8 @@ TEST(MapfPibt, StepsEveryoneTowardsTheirGoals) {
       ".....",
   });
   const MapfGraph graph(grid);
-  const std::vector<int> goals = ids(grid, {{4, 0}, {0, 2}, {4, 2}});
-  const std::vector<int> from = ids(grid, {{0, 0}, {4, 0}, {2, 1}});
+  const std::vector<int> goals = test::cellIds(grid, {{4, 0}, {0, 2}, {4, 2}});
+  const std::vector<int> from = test::cellIds(grid, {{0, 0}, {4, 0}, {2, 1}});
   const DistanceTables dist(graph, goals);
   Pibt pibt(graph, dist);
   SplitMix64 rng(3);
@@ -74,15 +68,15 @@ TEST(MapfPibt, PushesLowerPriorityAgentsOutOfTheWay) {
   // Agent 0 needs the cell of agent 1, which sits at its own goal in a corridor.
   const Grid grid = gridFromRows({"....."});
   const MapfGraph graph(grid);
-  const std::vector<int> goals = ids(grid, {{4, 0}, {2, 0}});
-  const std::vector<int> from = ids(grid, {{1, 0}, {2, 0}});
+  const std::vector<int> goals = test::cellIds(grid, {{4, 0}, {2, 0}});
+  const std::vector<int> from = test::cellIds(grid, {{1, 0}, {2, 0}});
   const DistanceTables dist(graph, goals);
   Pibt pibt(graph, dist);
   SplitMix64 rng(1);
   std::vector<int> to;
   ASSERT_TRUE(pibt.generate(from, {0, 1}, {}, rng, to));
   expectValidStep(graph, from, to);
-  EXPECT_EQ(to, ids(grid, {{2, 0}, {3, 0}}));
+  EXPECT_EQ(to, test::cellIds(grid, {{2, 0}, {3, 0}}));
 }
 
 TEST(MapfPibt, HonoursConstraintsAndRejectsContradictions) {
@@ -91,8 +85,8 @@ TEST(MapfPibt, HonoursConstraintsAndRejectsContradictions) {
       "...",
   });
   const MapfGraph graph(grid);
-  const std::vector<int> goals = ids(grid, {{2, 0}, {0, 0}});
-  const std::vector<int> from = ids(grid, {{0, 0}, {2, 0}});
+  const std::vector<int> goals = test::cellIds(grid, {{2, 0}, {0, 0}});
+  const std::vector<int> from = test::cellIds(grid, {{0, 0}, {2, 0}});
   const DistanceTables dist(graph, goals);
   Pibt pibt(graph, dist);
   SplitMix64 rng(1);

@@ -12,12 +12,6 @@ namespace {
 
 using test::gridFromRows;
 
-std::vector<int> ids(const Grid& grid, const std::vector<Cell>& cells) {
-  std::vector<int> out;
-  for (const Cell& c : cells) out.push_back(grid.index(c));
-  return out;
-}
-
 TEST(MapfReservationTable, TracksStaysParkingAndSwaps) {
   const Grid grid = gridFromRows({"....."});
   ReservationTable table(grid.cellCount());
@@ -65,7 +59,7 @@ TEST(MapfSipp, FindsTheShortestPathInAnEmptyTable) {
   });
   const MapfGraph graph(grid);
   const ReservationTable table(grid.cellCount());
-  const std::vector<int> goal = ids(grid, {{3, 2}});
+  const std::vector<int> goal = test::cellIds(grid, {{3, 2}});
   const DistanceTables dist(graph, goal);
   Sipp sipp(graph);
   const SippResult r = sipp.plan(table, dist.table(0), grid.index({0, 0}), goal[0], 100, 1000);
@@ -83,8 +77,8 @@ TEST(MapfSipp, WaitsForACrossingAgentInsteadOfSwapping) {
   });
   const MapfGraph graph(grid);
   ReservationTable table(grid.cellCount());
-  table.add(0, ids(grid, {{4, 1}, {3, 1}, {2, 1}, {2, 0}}));
-  const std::vector<int> goal = ids(grid, {{4, 1}});
+  table.add(0, test::cellIds(grid, {{4, 1}, {3, 1}, {2, 1}, {2, 0}}));
+  const std::vector<int> goal = test::cellIds(grid, {{4, 1}});
   const DistanceTables dist(graph, goal);
   Sipp sipp(graph);
   const SippResult r = sipp.plan(table, dist.table(0), grid.index({0, 1}), goal[0], 100, 1000);
@@ -107,9 +101,10 @@ TEST(MapfSipp, ArrivesForGoodOnlyAfterOthersHavePassedTheGoal) {
   const MapfGraph graph(grid);
   ReservationTable table(grid.cellCount());
   // Someone runs along the top row and crosses (2, 0) at time 3.
-  const std::vector<int> other = ids(grid, {{5, 0}, {4, 0}, {3, 0}, {2, 0}, {1, 0}, {0, 0}});
+  const std::vector<int> other =
+      test::cellIds(grid, {{5, 0}, {4, 0}, {3, 0}, {2, 0}, {1, 0}, {0, 0}});
   table.add(0, other);
-  const std::vector<int> goal = ids(grid, {{2, 0}});
+  const std::vector<int> goal = test::cellIds(grid, {{2, 0}});
   const DistanceTables dist(graph, goal);
   Sipp sipp(graph);
   // The goal is one step up, but settling there before time 4 would block the runner.
@@ -129,8 +124,8 @@ TEST(MapfSipp, NeverPassesAParkedAgent) {
   const Grid grid = gridFromRows({"....."});
   const MapfGraph graph(grid);
   ReservationTable table(grid.cellCount());
-  table.add(0, ids(grid, {{2, 0}}));
-  const std::vector<int> goal = ids(grid, {{4, 0}});
+  table.add(0, test::cellIds(grid, {{2, 0}}));
+  const std::vector<int> goal = test::cellIds(grid, {{4, 0}});
   const DistanceTables dist(graph, goal);
   Sipp sipp(graph);
   EXPECT_FALSE(sipp.plan(table, dist.table(0), grid.index({0, 0}), goal[0], 1000, 100000).found);
@@ -140,7 +135,7 @@ TEST(MapfSipp, RespectsTheArrivalBound) {
   const Grid grid = gridFromRows({"......"});
   const MapfGraph graph(grid);
   const ReservationTable table(grid.cellCount());
-  const std::vector<int> goal = ids(grid, {{5, 0}});
+  const std::vector<int> goal = test::cellIds(grid, {{5, 0}});
   const DistanceTables dist(graph, goal);
   Sipp sipp(graph);
   EXPECT_FALSE(sipp.plan(table, dist.table(0), grid.index({0, 0}), goal[0], 4, 1000).found);

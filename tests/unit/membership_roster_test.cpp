@@ -5,15 +5,12 @@
 
 #include "common/membership/id_list.h"
 #include "common/membership/roster.h"
+#include "tests/unit/membership_peers.h"
 
 namespace corca::membership {
 namespace {
 
-PeerId peer(std::uint8_t n) {
-  PeerId p{};
-  p[0] = n;
-  return p;
-}
+using test::peer;
 
 ReadyNote block(std::int32_t first, std::int32_t count, std::int32_t pid,
                 const std::string& run = "r1") {

@@ -5,17 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "common/membership/run_membership.h"
+#include "tests/unit/membership_peers.h"
 
 namespace corca::membership {
 namespace {
 
 using Kind = StepActions::Fill::Kind;
 
-PeerId peer(std::uint8_t n) {
-  PeerId p{};
-  p[11] = n;
-  return p;
-}
+using test::peer;
 
 // Three blocks: agent 0 (peer 1), agents 1-2 (peer 2), agent 3 (peer 3); settle 1, wait 10.
 RunMembership threeBlocks(bool tolerateLoss = false, Timing timing = {1.0, 10.0, "s"}) {

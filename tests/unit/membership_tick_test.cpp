@@ -4,15 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "common/membership/tick_follower.h"
+#include "tests/unit/membership_peers.h"
 
 namespace corca::membership {
 namespace {
 
-PeerId peer(std::uint8_t n) {
-  PeerId p{};
-  p[5] = n;
-  return p;
-}
+using test::peer;
 
 // Agents 0, 1-2 and 3 hosted by peers 1, 2, 3; two bundles due to each.
 TickView layout(std::int64_t step, PeerId hostOfThree = peer(3)) {

@@ -6,9 +6,27 @@
 #include <string>
 #include <vector>
 
+#include "common/config/params.h"
 #include "common/map/grid.h"
 
 namespace corca::test {
+
+// The shared benchmark data of the repository (data/maps, data/scens).
+inline const std::string kDataDir = std::string(CORCA_SOURCE_DIR) + "/data/";
+
+// The grid indices of `cells`.
+inline std::vector<int> cellIds(const Grid& grid, const std::vector<Cell>& cells) {
+  std::vector<int> out;
+  for (const Cell& c : cells) out.push_back(grid.index(c));
+  return out;
+}
+
+// The paper's parameters with C-ORCA* switched on.
+inline Params corcaParams() {
+  Params p;
+  p.algorithm = Algorithm::kCorca;
+  return p;
+}
 
 inline Grid gridFromRows(const std::vector<std::string>& rows, double cellSize = 1.0) {
   const int height = static_cast<int>(rows.size());

@@ -27,6 +27,10 @@ function(corca_unity target)
 endfunction()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror -ffp-contract=off -fno-fast-math)
+# Extra compile flags for the modules of common/ alone. CI's sanitizer build compiles everything
+# unoptimised but the core (-O1 here): the tests spend their time in the core, and the compile
+# time goes to the layers above it (CLI11, Protobuf, Fast DDS and GoogleTest headers).
+set(CORCA_CORE_FLAGS "" CACHE STRING "Extra compile flags for the modules of common/ only")
 if(CORCA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -23,15 +23,17 @@ if [ "${CORCA_SKIP_SANITIZE:-0}" = "1" ]; then
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 else
   dir=build-asan
-  # -O1 keeps the instrumented tests quick without the compile time of -O2; -g1 gives the
-  # sanitizers' reports file and line.
-  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DCORCA_SANITIZE=ON >/dev/null
+  # The core at -O1, where the tests spend their time; the layers above it unoptimised, where
+  # the compile time goes; -g1 gives the sanitizers' reports file and line.
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
+    -DCORCA_CORE_FLAGS=-O1 -DCORCA_SANITIZE=ON >/dev/null
 fi
 cmake --build "$dir" -j "$(nproc)"
 part "build ($dir)"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+# Leaks of libraries corca links but does not own (fontconfig, under cairo) are not reported.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 status=0
 ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" --timeout 300 || status=$?

@@ -1,5 +1,13 @@
 include(GoogleTest)
 
+# Fast DDS 2.9 frees a reader it allocated as a larger type (RTPSReader's destructor), which
+# AddressSanitizer reports as a new-delete type mismatch in every process that leaves a domain:
+# that one check is off for the tests that start DDS processes, every other one stays on.
+set(CORCA_DDS_TEST_ENV "")
+if(CORCA_SANITIZE)
+  set(CORCA_DDS_TEST_ENV ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0")
+endif()
+
 # One binary for every unit test keeps link time low on a 2-core machine.
 file(GLOB CORCA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(corca_unit_tests ${CORCA_UNIT_TESTS})
@@ -19,7 +27,9 @@ if(CORCA_CLI_TESTS)
   target_compile_definitions(corca_cli_tests PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      CORCA_BIN="$<TARGET_FILE:corca>")
   add_dependencies(corca_cli_tests corca)
-  gtest_discover_tests(corca_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+  # `corca launch` and `sweep --runtime dds` start DDS processes: see CORCA_DDS_TEST_ENV above.
+  gtest_discover_tests(corca_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
+                                                                       ${CORCA_DDS_TEST_ENV})
 endif()
 
 # DDS topic types: the generated code builds and carries the core's values exactly.
@@ -49,15 +59,9 @@ if(CORCA_DDS_INTEGRATION_TESTS)
             CORCA_SIMHOST_BIN="$<TARGET_FILE:corca-simhost>"
             CORCA_COORDINATOR_BIN="$<TARGET_FILE:corca-coordinator>")
   add_dependencies(corca_dds_integration_tests corca corca-agent corca-simhost corca-coordinator)
-  # Fast DDS 2.9 frees a reader it allocated as a larger type (RTPSReader's destructor), which
-  # AddressSanitizer reports as a new-delete type mismatch in every process that leaves a
-  # domain: that one check is off for the DDS processes, every other one stays on.
-  set(CORCA_DDS_TEST_ENV "")
-  if(CORCA_SANITIZE)
-    set(CORCA_DDS_TEST_ENV ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0")
-  endif()
+  # COST: started first, so that these long runs are not what the suite ends waiting for.
   gtest_discover_tests(corca_dds_integration_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS dds TIMEOUT 150 ${CORCA_DDS_TEST_ENV})
+                       PROPERTIES LABELS dds TIMEOUT 150 COST 30 ${CORCA_DDS_TEST_ENV})
 endif()
 
 # The replay viewer in a real headless browser: Debian's chromium driven by puppeteer-core

@@ -4,3 +4,4 @@
 add_library(corca_flags STATIC param_flags.cpp instance_flags.cpp)
 target_link_libraries(corca_flags PUBLIC corca_io corca_process CLI11::CLI11)
 corca_layer(flags TARGET corca_flags SOURCES io/flags)
+corca_unity(corca_flags)

@@ -49,9 +49,17 @@ TEST_P(Equivalence, LaunchEqualsInProcess) {
               "eq-" + instance.algo);
 }
 
+// Every algorithm on the Gap (corridors, tokens and the fallback's groups cross processes there);
+// the random map, without corridors, for one algorithm of each family.
 INSTANTIATE_TEST_SUITE_P(AlgosAndInstances, Equivalence,
-                         ::testing::Combine(::testing::Range<std::size_t>(0, kAlgos.size()),
-                                            ::testing::Range<std::size_t>(0, kInstances.size())),
+                         ::testing::Values(std::tuple<std::size_t, std::size_t>{0, 0},
+                                           std::tuple<std::size_t, std::size_t>{1, 0},
+                                           std::tuple<std::size_t, std::size_t>{2, 0},
+                                           std::tuple<std::size_t, std::size_t>{3, 0},
+                                           std::tuple<std::size_t, std::size_t>{4, 0},
+                                           std::tuple<std::size_t, std::size_t>{5, 0},
+                                           std::tuple<std::size_t, std::size_t>{0, 1},
+                                           std::tuple<std::size_t, std::size_t>{1, 1}),
                          [](const ::testing::TestParamInfo<Equivalence::ParamType>& info) {
                            std::string name = kAlgos[std::get<0>(info.param)] + "_" +
                                               (std::get<1>(info.param) == 0 ? "gap" : "random");

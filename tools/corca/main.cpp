@@ -1,39 +1,6 @@
 // corca: run, sweep, benchmark and render multi-agent navigation instances.
-#include <spdlog/spdlog.h>
-
-#include <exception>
-#include <iostream>
-#include <vector>
-
-#include "common/map/input_error.h"
-#include "tools/corca/command.h"
+#include "tools/corca/app_main.h"
 
 int main(int argc, char** argv) {
-  using namespace corca::cli;
-  CLI::App app{"corca: collision- and deadlock-free navigation for robot fleets (C-ORCA* family)"};
-  app.set_version_flag("--version", std::string("corca ") + CORCA_VERSION);
-  app.require_subcommand(1);
-  std::vector<Command> commands = {
-      addRunCommand(app),    addGenGapCommand(app),  addSweepCommand(app), addBenchCommand(app),
-      addRenderCommand(app), addInspectCommand(app), addPlanCommand(app),  addReplayCommand(app),
-      addReportCommand(app), addLaunchCommand(app)};
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return corca::flags::exitAfterParse(app, e);
-  }
-  try {
-    for (Command& c : commands)
-      if (c.app->parsed()) return c.run();
-  } catch (const corca::flags::UsageError& e) {
-    std::cerr << "corca: usage error: " << e.what() << "\n";
-    return corca::kExitUsage;
-  } catch (const corca::InputError& e) {
-    std::cerr << "corca: error: " << e.what() << "\n";
-    return corca::kExitInvalidInput;
-  } catch (const std::exception& e) {
-    std::cerr << "corca: runtime error: " << e.what() << "\n";
-    return corca::kExitRuntime;
-  }
-  return corca::kExitUsage;
+  return corca::cli::appMain(argc, argv);
 }

@@ -10,10 +10,6 @@
 namespace corca {
 namespace {
 
-Grid openGrid(int w, int h) {
-  return test::gridFromRows(std::vector<std::string>(h, std::string(w, '.')));
-}
-
 // Drives one controller by hand: its own state, the states it sees and its inbox.
 struct Driver {
   StaticWorld world;
@@ -23,7 +19,7 @@ struct Driver {
   std::vector<const AgentState*> seen;
   FallbackSituation self;
   explicit Driver(int window = 5)
-      : world(openGrid(12, 12),
+      : world(test::openGrid(12, 12),
               [&] {
                 Params p;
                 p.mapfStallWindow = window;

@@ -13,10 +13,6 @@
 namespace corca {
 namespace {
 
-Grid openGrid(int w, int h) {
-  return test::gridFromRows(std::vector<std::string>(h, std::string(w, '.')));
-}
-
 TEST(PlanProgress, EnteringACellWaitsUntilItsEarlierVisitorHasMovedOn) {
   FallbackPlan plan;
   // Agent 1 leaves cell 11 for 12; agent 2 follows it from 10 into 11.
@@ -35,7 +31,7 @@ TEST(PlanProgress, EnteringACellWaitsUntilItsEarlierVisitorHasMovedOn) {
 }
 
 TEST(FallbackWindow, BoundingBoxPlusMarginClippedToTheMap) {
-  const Grid g = openGrid(20, 10);
+  const Grid g = test::openGrid(20, 10);
   const FallbackWindow w = windowAround(g, {{4, 2}, {8, 5}}, 3);
   EXPECT_EQ(w.lo, (Cell{1, 0}));
   EXPECT_EQ(w.hi, (Cell{11, 8}));
@@ -47,7 +43,7 @@ TEST(FallbackWindow, BoundingBoxPlusMarginClippedToTheMap) {
 }
 
 TEST(FallbackWindow, LocalGoalIsWhereTheRouteLeavesTheWindowOrTheGoal) {
-  const Grid g = openGrid(20, 10);
+  const Grid g = test::openGrid(20, 10);
   const FallbackWindow w{{5, 2}, {9, 6}};
   EXPECT_EQ(routeExit(g, w, Vec2(6.5, 4.5), {Vec2(8.5, 4.5), Vec2(8.5, 9.5)}), (Cell{8, 7}));
   EXPECT_EQ(routeExit(g, w, Vec2(6.5, 4.5), {Vec2(7.5, 3.5)}), (Cell{7, 3}));
@@ -92,7 +88,7 @@ bool segmentsCross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 TEST(StartAssignment, OneToOneWithoutLegsThatCross) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> coord(2.0, 6.0);
-  const Grid g = openGrid(8, 8);
+  const Grid g = test::openGrid(8, 8);
   for (int trial = 0; trial < 30; ++trial) {
     std::vector<Vec2> pos;
     while (pos.size() < 8) {

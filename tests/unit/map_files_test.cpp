@@ -8,10 +8,13 @@
 #include <string>
 
 #include "common/map/input_error.h"
+#include "tests/unit/expect_input_error.h"
 #include "tests/unit/test_grids.h"
 
 namespace corca {
 namespace {
+
+using test::expectInputError;
 
 // A fresh directory per test so parallel ctest runs never share files.
 class MapFilesTest : public ::testing::Test {
@@ -33,19 +36,6 @@ class MapFilesTest : public ::testing::Test {
 
   std::filesystem::path dir_;
 };
-
-void expectInputError(const std::function<void()>& f, const std::string& source, int line,
-                      const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an InputError containing '" << needle << "'";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), source) << e.what();
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(source), std::string::npos) << e.what();
-    EXPECT_NE(e.message().find(needle), std::string::npos) << e.what();
-  }
-}
 
 TEST_F(MapFilesTest, LoadsARealMapAndScenario) {
   const Grid g = io::loadMapFile(test::kDataDir + "maps/room-32-32-4.map", 0.5);

@@ -7,26 +7,16 @@
 
 #include "common/map/input_error.h"
 #include "io/map_files.h"
+#include "tests/unit/expect_input_error.h"
 
 namespace corca {
 namespace {
 
+using test::expectInputError;
+
 const std::string kDataDir = std::string(CORCA_SOURCE_DIR) + "/data/";
 
 // Every parser error must name where it happened, so each case checks source, line and wording.
-void expectInputError(const std::function<void()>& f, const std::string& source, int line,
-                      const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an InputError containing '" << needle << "'";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), source) << e.what();
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(source), std::string::npos) << e.what();
-    EXPECT_NE(e.message().find(needle), std::string::npos) << e.what();
-  }
-}
-
 void expectMapError(const std::string& text, int line, const std::string& needle) {
   expectInputError([&] { parseMovingAiMap(text, "bad.map"); }, "bad.map", line, needle);
 }

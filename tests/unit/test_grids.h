@@ -39,6 +39,12 @@ inline Grid gridFromRows(const std::vector<std::string>& rows, double cellSize =
   return Grid(width, height, std::move(blocked), cellSize);
 }
 
+// A w x h grid with no obstacle.
+inline Grid openGrid(int w, int h) {
+  return gridFromRows(std::vector<std::string>(static_cast<std::size_t>(h),
+                                               std::string(static_cast<std::size_t>(w), '.')));
+}
+
 // Each cell blocked with probability `density`; seeded, so every run sees the same maps.
 inline Grid randomGrid(std::mt19937& rng, int width, int height, double density,
                        double cellSize = 1.0) {

@@ -8,24 +8,12 @@
 #include "common/map/input_error.h"
 #include "common/map/movingai.h"
 #include "io/map_files.h"
+#include "tests/unit/expect_input_error.h"
 
 namespace corca {
 namespace {
 
-void expectInputError(const std::function<void()>& f, const std::string& source, int line,
-                      const std::vector<std::string>& needles) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an InputError containing '" << needles.front() << "'";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), source) << e.what();
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(source), std::string::npos) << e.what();
-    for (const std::string& n : needles) {
-      EXPECT_NE(e.message().find(n), std::string::npos) << "'" << n << "' in " << e.what();
-    }
-  }
-}
+using test::expectInputError;
 
 // Two rooms with no passage between them; the right one has a pillar at (7, 2).
 const Grid& rooms() {
@@ -81,8 +69,8 @@ TEST(TakeFirstAgents, KeepsThePrefix) {
 }
 
 TEST(TakeFirstAgents, RejectsNonPositiveCount) {
-  expectInputError([] { takeFirstAgents(cleanScenario(), 0); }, "rooms.scen", 0, {"positive"});
-  expectInputError([] { takeFirstAgents(cleanScenario(), -5); }, "rooms.scen", 0, {"-5"});
+  expectInputError([] { takeFirstAgents(cleanScenario(), 0); }, "rooms.scen", 0, "positive");
+  expectInputError([] { takeFirstAgents(cleanScenario(), -5); }, "rooms.scen", 0, "-5");
 }
 
 TEST(TakeFirstAgents, RejectsMoreThanTheFileHolds) {
@@ -90,7 +78,7 @@ TEST(TakeFirstAgents, RejectsMoreThanTheFileHolds) {
   big.source = "big.scen";
   big.agents.resize(200);
   expectInputError([&] { takeFirstAgents(big, 300); }, "big.scen", 0,
-                   {"asked for 300 agents but the scenario holds 200"});
+                   "asked for 300 agents but the scenario holds 200");
 }
 
 TEST(ValidateInstance, AcceptsACleanInstance) {

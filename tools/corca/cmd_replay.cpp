@@ -12,11 +12,6 @@
 namespace corca::cli {
 namespace {
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 void writeReplayPage(const std::string& record, const std::string& out,
                      const ReplayBudget& budget) {
   // The data is built first: a bad record leaves no half-written page behind.
@@ -56,9 +51,9 @@ Command addReplayCommand(CLI::App& parent) {
       ->check(CLI::NonNegativeNumber);
   c.app->add_flag("!--no-trails", *trails, "Picture: do not draw trajectories");
   c.run = [record, out, frame, budget, trails] {
-    if (endsWith(*out, ".png") || endsWith(*out, ".svg")) {
+    if (out->ends_with(".png") || out->ends_with(".svg")) {
       renderRecord(*record, *out, RenderOptions{*frame, *trails});
-    } else if (endsWith(*out, ".html") || endsWith(*out, ".htm")) {
+    } else if (out->ends_with(".html") || out->ends_with(".htm")) {
       if (*frame >= 0) throw flags::UsageError("--frame is for a .png or .svg output, not a page");
       writeReplayPage(*record, *out, *budget);
     } else {

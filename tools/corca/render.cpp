@@ -64,11 +64,6 @@ Rgb modeColour(std::uint8_t mode) {
   return {0.5, 0.5, 0.5};
 }
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 }  // namespace
 
 void renderRecord(const std::string& recordPath, const std::string& outPath,
@@ -104,8 +99,8 @@ void renderRecord(const std::string& recordPath, const std::string& outPath,
   const double width = w * cell * scale;
   const double height = h * cell * scale + titleHeight;
 
-  const bool svg = endsWith(outPath, ".svg");
-  if (!svg && !endsWith(outPath, ".png"))
+  const bool svg = outPath.ends_with(".svg");
+  if (!svg && !outPath.ends_with(".png"))
     throw std::runtime_error("picture must end in .png or .svg: " + outPath);
   cairo_surface_t* surface =
       svg ? cairo_svg_surface_create(outPath.c_str(), width, height)

@@ -14,6 +14,13 @@ add_executable(corca_unit_tests ${CORCA_UNIT_TESTS})
 target_link_libraries(corca_unit_tests PRIVATE corca_core corca_io corca_sweep GTest::gtest_main)
 corca_layer(unit_tests TARGET corca_unit_tests SOURCES tests/unit)
 corca_unity(corca_unit_tests)
+# Two tests hold a rule against a brute-force oracle over many random cases: they compile with the
+# core's flags, or in the unoptimised sanitizer build their oracles take most of the unit tests'
+# time.
+if(CORCA_CORE_FLAGS)
+  set_source_files_properties(unit/linear_program_test.cpp unit/line_of_sight_test.cpp
+                              PROPERTIES COMPILE_OPTIONS "${CORCA_CORE_FLAGS}")
+endif()
 target_compile_definitions(corca_unit_tests PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(corca_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -93,7 +93,7 @@ TEST_P(CorridorClaims, NoConflictAndSameAsInProcess) {
   const int domain = perProcess == 1 ? 184 : 185;
   DomainGuard guard(domain);
   TempDir dir("corridor-" + std::to_string(perProcess));
-  const Instance instance{"gap-64-64.map", "gap/gap-64-64-1.scen", 20, "corca", 1000};
+  const Instance instance{"gap-64-64.map", "gap/gap-64-64-1.scen", 20, "corca", 600};
   const proto::RunResult reference = runInProcess(instance, dir);
   const Output o =
       runToEnd(launchArgs(instance, domain, {"--agents-per-process", std::to_string(perProcess)}),

@@ -227,6 +227,25 @@ TEST_F(SweepTest, MalformedExistingLineIsReportedAndSkipped) {
   EXPECT_NE(written[2].find("\"sweep_status\":\"ok\""), std::string::npos) << written[2];
 }
 
+// Whether a process whose parent is `parent` exists (from the ppid field of /proc/<pid>/stat).
+bool hasChildProcess(pid_t parent) {
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(entry.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    // pid (comm) state ppid ...: comm may hold spaces, so read after its closing parenthesis.
+    const std::size_t close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 1));
+    char state = 0;
+    pid_t ppid = 0;
+    if (rest >> state >> ppid && ppid == parent) return true;
+  }
+  return false;
+}
+
 TEST_F(SweepTest, InterruptKillsRunsAndExits130) {
   const std::string out = path("results.jsonl");
   std::string command = commandLine(
@@ -238,7 +257,12 @@ TEST_F(SweepTest, InterruptKillsRunsAndExits130) {
   char* argv[] = {shell.data(), dashC.data(), command.data(), nullptr};
   pid_t pid = 0;
   ASSERT_EQ(::posix_spawn(&pid, argv[0], nullptr, nullptr, argv, environ), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  // Interrupted once its runs are under way (a child process exists; the stop signals are in
+  // place before the first is started), however slowly it starts on a loaded machine.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!hasChildProcess(pid) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(hasChildProcess(pid)) << "the sweep started no run within 60 s";
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);

@@ -117,20 +117,8 @@ class AgentProcess {
 
   // From the setup cache when it is there, else from the coordinator (then kept in the cache).
   void obtainSetup() {
-    const auto& flags = options_.process;
-    const std::string& cache = options_.setupCache;
-    if (!cache.empty()) {
-      if (std::optional<idl::FleetSetup> kept = dds::loadSetup(cache)) {
-        fleet_ = dds::decodeSetup(*kept, cache);
-        spdlog::info("{}: setup of run {} from {}", blockName(options_.first, options_.count),
-                     fleet_.runId, cache);
-        return;
-      }
-    }
-    const idl::FleetSetup setup =
-        dds::awaitSetupSample(setupReader_, wakeup_, flags.bus.domain, flags.waitSeconds, stop_);
-    fleet_ = dds::decodeSetup(setup);
-    if (!cache.empty()) dds::saveSetup(cache, setup);
+    fleet_ = dds::obtainFleet(setupReader_, wakeup_, options_.process, options_.setupCache, stop_,
+                              blockName(options_.first, options_.count));
   }
 
   // The first tick meant for this process: the run's first (step 0), or, for a process that

@@ -20,10 +20,18 @@ struct AgentOptions {
   // Keep the coordinator's setup here, and start from it when it is already there: a restarted
   // agent rejoins its run without the coordinator (docs/dds-runtime.md, Restart).
   std::string setupCache;
+  // lockstep: every step waits for the sim host's tick. wall: the agent's own loop at 1/dt of
+  // the steady clock (times `speed`), never waiting for anybody (docs/realtime.md).
+  std::string clock = "lockstep";
+  double speed = 1.0;        // wall clock: run time per wall time
+  double clockSkew = 0.01;   // s: bound on the offset between any two robots' clocks
+  double poseTimeout = 0.5;  // s of run time without a pose after which the agent is blind
 };
 
 // Runs until the sim host says stop (returns 0) or `stop` is set (returns 130). Throws
 // std::runtime_error (or InputError) with a message naming what is missing or inconsistent.
 int runAgentProcess(const AgentOptions& options, const std::atomic<bool>& stop);
+// The same agents on the wall clock (agent/wall_agent.cpp).
+int runWallAgent(const AgentOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace corca::agent

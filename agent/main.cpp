@@ -35,6 +35,19 @@ int main(int argc, char** argv) {
   app.add_option("--setup-cache", options.setupCache,
                  "Keep the coordinator's setup in FILE; start from it when FILE exists (restart "
                  "without the coordinator)");
+  app.add_option("--clock", options.clock,
+                 "lockstep: step when the sim host ticks; wall: run the agents' own loop at 1/dt "
+                 "of wall-clock time (docs/realtime.md)")
+      ->check(CLI::IsMember({"lockstep", "wall"}));
+  app.add_option("--speed", options.speed,
+                 "With --clock wall: F times faster than real time (a cycle every dt / F)")
+      ->check(CLI::Range(0.01, 100.0));
+  app.add_option("--clock-skew-s", options.clockSkew,
+                 "With --clock wall: bound on the offset between the robots' clocks (s)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--pose-timeout-s", options.poseTimeout,
+                 "With --clock wall: run time without a pose after which an agent stops (s)")
+      ->check(CLI::Range(0.05, 60.0));
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);
@@ -50,6 +63,8 @@ int main(int argc, char** argv) {
     return code == 0 ? corca::kExitOk : corca::kExitUsage;
   }
   return corca::dds::runProcess(
-      "corca-agent", options.process.logLevel,
-      [&](const std::atomic<bool>& stop) { return corca::agent::runAgentProcess(options, stop); });
+      "corca-agent", options.process.logLevel, [&](const std::atomic<bool>& stop) {
+        return options.clock == "wall" ? corca::agent::runWallAgent(options, stop)
+                                       : corca::agent::runAgentProcess(options, stop);
+      });
 }

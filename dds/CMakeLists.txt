@@ -16,7 +16,7 @@ add_library(corca_dds STATIC ${CORCA_DDS_SOURCES})
 target_link_libraries(
   corca_dds
   PUBLIC corca_dds_flags corca_idl corca_proto corca_map corca_membership corca_plan
-         corca_process corca_protocol corca_world spdlog::spdlog
+         corca_process corca_protocol corca_realtime corca_world spdlog::spdlog
   PRIVATE corca_io)
 corca_layer(dds TARGET corca_dds SOURCES dds)
 corca_unity(corca_dds)

@@ -1,5 +1,7 @@
 #include "dds/convert.h"
 
+#include <algorithm>
+
 namespace corca::dds {
 
 idl::AgentState toIdl(const AgentState& s, std::uint8_t fallbackPhase) {
@@ -160,6 +162,48 @@ FallbackOutbox fallbackOf(const idl::StateBundle& bundle) {
   for (const idl::FallbackProgress& p : bundle.progress())
     out.progress.push_back({p.sender(), fromIdl(p.group()), p.recipients(), p.reached()});
   return out;
+}
+
+namespace {
+
+std::vector<std::uint32_t> nonzeroBins(const DurationHistogram& h) {
+  std::vector<std::uint32_t> out;
+  const auto& bins = h.bins();
+  for (std::size_t i = 0; i < bins.size(); ++i) {
+    if (bins[i] == 0) continue;
+    out.push_back(static_cast<std::uint32_t>(i));
+    out.push_back(bins[i]);
+  }
+  return out;
+}
+
+void addBins(const std::vector<std::uint32_t>& pairs, DurationHistogram& h) {
+  std::vector<std::uint32_t> counts(DurationHistogram::kBins, 0);
+  for (std::size_t i = 0; i + 1 < pairs.size(); i += 2)
+    counts[std::min<std::size_t>(pairs[i], counts.size() - 1)] += pairs[i + 1];
+  h.addCounts(counts.data(), counts.size());
+}
+
+}  // namespace
+
+void addLoopStats(const LoopStats& stats, idl::StateBundle& bundle) {
+  bundle.loop_stats(true);
+  bundle.loop_cycles(stats.cycles);
+  bundle.loop_misses(stats.deadlineMisses);
+  bundle.loop_skipped(stats.skipped);
+  bundle.start_lag_bins(nonzeroBins(stats.startLag));
+  bundle.state_age_bins(nonzeroBins(stats.stateAge));
+}
+
+std::optional<LoopStats> loopStatsOf(const idl::StateBundle& bundle) {
+  if (!bundle.loop_stats()) return std::nullopt;
+  LoopStats s;
+  s.cycles = std::max<std::int64_t>(bundle.loop_cycles(), 0);
+  s.deadlineMisses = std::max<std::int64_t>(bundle.loop_misses(), 0);
+  s.skipped = std::max<std::int64_t>(bundle.loop_skipped(), 0);
+  addBins(bundle.start_lag_bins(), s.startLag);
+  addBins(bundle.state_age_bins(), s.stateAge);
+  return s;
 }
 
 }  // namespace corca::dds

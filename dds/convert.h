@@ -2,10 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/fallback_messages.h"
 #include "common/protocol/messages.h"
+#include "common/realtime/loop_stats.h"
 #include "idl/corca_messages.h"
 
 namespace corca::dds {
@@ -20,5 +22,11 @@ void addToBundle(const FallbackOutbox& outbox, idl::StateBundle& bundle);
 FallbackOutbox fallbackOf(const idl::StateBundle& bundle);
 idl::GroupKey toIdl(const FallbackGroupKey& k);
 FallbackGroupKey fromIdl(const idl::GroupKey& k);
+
+// A wall-clock loop's statistics into a bundle (histograms as their nonzero bins), and back:
+// nullopt when the bundle carries none. Counts from a hostile sender cannot index past the
+// histogram: a bin beyond it counts in the last.
+void addLoopStats(const LoopStats& stats, idl::StateBundle& bundle);
+std::optional<LoopStats> loopStatsOf(const idl::StateBundle& bundle);
 
 }  // namespace corca::dds

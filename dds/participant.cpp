@@ -40,6 +40,9 @@ TopicSpec specOf(TopicKind kind) {
       return {"corca/tick", 1};
     case TopicKind::kInbox:
       return {"corca/inbox", 8};
+    case TopicKind::kBeacon:
+      // Wall-clock runs: only the newest beacon of each process matters.
+      return {"corca/beacon", 1};
   }
   return {"corca/unknown", 1};
 }
@@ -55,6 +58,7 @@ fdds::TypeSupport typeOf(TopicKind kind) {
     case TopicKind::kTick:
       return fdds::TypeSupport(new idl::TickPubSubType());
     case TopicKind::kInbox:
+    case TopicKind::kBeacon:
       return fdds::TypeSupport(new idl::StateBundlePubSubType());
   }
   return {};
@@ -154,7 +158,7 @@ Participant::Participant(const BusOptions& options) : options_(options) {
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher");
-  topics_.assign(5, nullptr);
+  topics_.assign(6, nullptr);
 }
 
 Participant::~Participant() {
@@ -167,6 +171,13 @@ Participant::~Participant() {
 fdds::Topic* Participant::topic(TopicKind kind) {
   auto& slot = topics_[static_cast<std::size_t>(kind)];
   if (slot) return slot;
+  if (kind == TopicKind::kBeacon) {
+    // Beacons are bundles: the type registered with the states topic.
+    const std::string type = topic(TopicKind::kStates)->get_type_name();
+    slot = participant_->create_topic(specOf(kind).name, type, fdds::TOPIC_QOS_DEFAULT);
+    if (!slot) throw std::runtime_error(std::string("cannot create topic ") + specOf(kind).name);
+    return slot;
+  }
   fdds::TypeSupport type = typeOf(kind);
   // Type objects travel in discovery otherwise, and Fast DDS 2.9's type-object factory is not
   // safe against concurrent discovery threads (seen crashing); corca's types are fixed at build.

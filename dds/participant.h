@@ -41,7 +41,8 @@ class Wakeup {
   std::uint64_t count_ = 0;
 };
 
-enum class TopicKind { kSetup, kReady, kStates, kTick, kInbox };
+// kBeacon (wall-clock runs, docs/realtime.md): every process's states once a second, to all.
+enum class TopicKind { kSetup, kReady, kStates, kTick, kInbox, kBeacon };
 
 class Participant : public eprosima::fastdds::dds::DomainParticipantListener {
  public:

@@ -1,5 +1,7 @@
 #include "dds/setup_cache.h"
 
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,6 +50,27 @@ std::optional<idl::FleetSetup> loadSetup(const std::string& path) {
   setup.plan(std::vector<std::uint8_t>(cache.plan().begin(), cache.plan().end()));
   setup.agents(cache.agents());
   return setup;
+}
+
+}  // namespace corca::dds
+
+namespace corca::dds {
+
+Fleet obtainFleet(eprosima::fastdds::dds::DataReader* reader, Wakeup& wakeup,
+                  const ProcessFlags& flags, const std::string& cache,
+                  const std::atomic<bool>& stop, const std::string& who) {
+  if (!cache.empty()) {
+    if (std::optional<idl::FleetSetup> kept = loadSetup(cache)) {
+      Fleet fleet = decodeSetup(*kept, cache);
+      spdlog::info("{}: setup of run {} from {}", who, fleet.runId, cache);
+      return fleet;
+    }
+  }
+  const idl::FleetSetup setup =
+      awaitSetupSample(reader, wakeup, flags.bus.domain, flags.waitSeconds, stop);
+  Fleet fleet = decodeSetup(setup);
+  if (!cache.empty()) saveSetup(cache, setup);
+  return fleet;
 }
 
 }  // namespace corca::dds

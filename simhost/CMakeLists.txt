@@ -1,5 +1,6 @@
-add_executable(corca-simhost main.cpp sim_host.cpp)
-target_link_libraries(corca-simhost PRIVATE corca_dds corca_config corca_engine corca_io)
+add_executable(corca-simhost main.cpp sim_host.cpp wall_world.cpp)
+target_link_libraries(corca-simhost PRIVATE corca_dds corca_config corca_engine corca_io corca_random
+                                            corca_realtime)
 corca_unity(corca-simhost)
 corca_layer(simhost TARGET corca-simhost SOURCES simhost)
 install(TARGETS corca-simhost RUNTIME DESTINATION bin)

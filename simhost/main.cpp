@@ -7,13 +7,33 @@
 int main(int argc, char** argv) {
   CLI::App app{"corca-simhost: the clock and referee of a corca run over DDS"};
   corca::simhost::SimHostOptions options;
-  auto* realtime =
-      app.add_flag("--realtime", options.realtime,
-                   "Pace steps at dt of wall-clock time instead of as fast as the agents go");
+  app.add_flag("--realtime", options.realtime,
+               "Pace steps at dt of wall-clock time instead of as fast as the agents go");
+  app.add_option("--clock", options.clock,
+                 "lockstep: the shared clock of a lock-step run; wall: the "
+                 "real-time world of a wall-clock fleet (docs/realtime.md)")
+      ->check(CLI::IsMember({"lockstep", "wall"}));
   app.add_option("--speed", options.speed,
-                 "With --realtime: F times faster than real time (a step every dt / F)")
-      ->check(CLI::PositiveNumber)
-      ->needs(realtime);
+                 "With --realtime or --clock wall: F times faster than real time")
+      ->check(CLI::Range(0.01, 100.0));
+  app.add_option("--world-hz", options.worldHz,
+                 "With --clock wall: integration steps per second of run time")
+      ->check(CLI::Range(10.0, 10000.0));
+  app.add_option("--actuation-delay-s", options.actuationDelay,
+                 "With --clock wall: seconds from a command's arrival to its effect")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--max-acceleration", options.maxAcceleration,
+                 "With --clock wall: the bases' acceleration limit (m/s^2)")
+      ->check(CLI::Range(0.1, 100.0));
+  app.add_option("--pose-noise", options.poseNoise,
+                 "With --clock wall: standard deviation of the published poses (m)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--command-timeout-s", options.commandTimeout,
+                 "With --clock wall: a base without a command this long stops")
+      ->check(CLI::Range(0.05, 60.0));
+  app.add_option("--makespan-factor", options.makespanFactor,
+                 "With --clock wall: stop at this multiple of the lock-step makespan (0: never)")
+      ->check(CLI::Range(0.0, 100.0));
   app.add_flag("--tolerate-loss", options.tolerateLoss,
                "Keep going when an agent process vanishes; its agents become static obstacles");
   app.add_option("--result", options.resultPath, "Also write the result line to this file");
@@ -23,11 +43,18 @@ int main(int argc, char** argv) {
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);
+    if (app.count("--speed") > 0 && !options.realtime && options.clock != "wall")
+      throw CLI::ValidationError("--speed", "needs --realtime or --clock wall");
+    if (options.realtime && options.clock == "wall")
+      throw CLI::ValidationError("--realtime",
+                                 "is lock-step pacing; --clock wall runs in real time already");
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? corca::kExitOk : corca::kExitUsage;
   }
   return corca::dds::runProcess(
-      "corca-simhost", options.process.logLevel,
-      [&](const std::atomic<bool>& stop) { return corca::simhost::runSimHost(options, stop); });
+      "corca-simhost", options.process.logLevel, [&](const std::atomic<bool>& stop) {
+        return options.clock == "wall" ? corca::simhost::runWallWorld(options, stop)
+                                       : corca::simhost::runSimHost(options, stop);
+      });
 }

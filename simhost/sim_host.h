@@ -21,10 +21,21 @@ struct SimHostOptions {
   std::string resultPath;     // also write the result line here
   std::string recordPath;     // write the run record here (io/proto/record.proto)
   int recordEvery = 1;
+  // wall: the real-time world of a wall-clock fleet (simhost/wall_world.cpp, docs/realtime.md)
+  // instead of the lock-step clock. Its bases and referee:
+  std::string clock = "lockstep";
+  double worldHz = 100.0;        // integration steps per second of run time
+  double actuationDelay = 0.02;  // s from a command's arrival to its effect
+  double maxAcceleration = 2.0;  // m/s^2
+  double poseNoise = 0.01;       // m, standard deviation of each published coordinate
+  double commandTimeout = 0.5;   // s without a command after which a base stops
+  double makespanFactor = 3.0;   // stop at this times the lock-step makespan (0: never)
 };
 
 // Prints the result as one JSON line on stdout (like `corca run`); returns 0 when the run was
 // carried out (solved or not), kExitRuntime when it ended because a process was lost.
 int runSimHost(const SimHostOptions& options, const std::atomic<bool>& stop);
+// The real-time world (--clock wall).
+int runWallWorld(const SimHostOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace corca::simhost

@@ -92,6 +92,25 @@ FallbackStats AgentBlock::fallbackStats() const {
 }
 
 void AgentBlock::step(std::int64_t step, LocalBus& bus) {
+  decide(step, bus);
+  const double dt = world_->params.dt;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    velocities_[i] = decisions_[i].velocity;
+    positions_[i] += velocities_[i] * dt;
+  }
+}
+
+void AgentBlock::command(const std::vector<Vec2>& velocities) {
+  if (velocities.size() != agents_.size())
+    throw std::invalid_argument("command: one velocity per hosted agent");
+  velocities_ = velocities;
+}
+
+void AgentBlock::sense(std::size_t local, const Vec2& position) {
+  positions_.at(local) = position;
+}
+
+void AgentBlock::decide(std::int64_t step, LocalBus& bus) {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     bus.deliver(positions_[i], agents_[i].id(), inbox_.states);
     inbox_.claims = agents_[i].corridorToHear() >= 0 ? &bus : nullptr;
@@ -106,11 +125,6 @@ void AgentBlock::step(std::int64_t step, LocalBus& bus) {
     }
     if (const FallbackController* f = agents_[i].fallback(); f && f->timedOut())
       timedOutGroups_.emplace(f->timedOut()->initiator, f->timedOut()->requestStep);
-  }
-  const double dt = world_->params.dt;
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
-    velocities_[i] = decisions_[i].velocity;
-    positions_[i] += velocities_[i] * dt;
   }
 }
 

@@ -45,6 +45,14 @@ class AgentBlock {
   // published after step `step`), then moves them all: p += v dt.
   void step(std::int64_t step, LocalBus& bus);
 
+  // The same in parts, for agents whose bodies move by themselves (the wall-clock loop on a
+  // robot, docs/realtime.md): sense() sets where an agent is now, decide() decides every hosted
+  // agent without moving it, command() records what each body was told to do (the velocities
+  // its state publishes).
+  void sense(std::size_t local, const Vec2& position);
+  void decide(std::int64_t step, LocalBus& bus);
+  void command(const std::vector<Vec2>& velocities);
+
   // A restarted process takes its agents back where the rest of the fleet last saw them
   // (`fleetPositions`, indexed by agent id), standing still, each on its route leg nearest to
   // there. Their memory (tokens, drift, fallback) starts afresh, as at the start of a run.

@@ -99,4 +99,15 @@ void AddressBook::address(const Vec2& position, const CorridorToken* token,
     for (std::int32_t user : corridorUsers(token->corridor)) out.insert(user);
 }
 
+void AddressBook::addressWithin(const Vec2& position, const CorridorToken* token,
+                                const std::vector<Vec2>& positions,
+                                const std::vector<double>& slack, AgentSet& out) const {
+  for (std::size_t j = 0; j < positions.size(); ++j) {
+    const double reach = reach_ + (j < slack.size() ? slack[j] : 0.0);
+    if (absSq(positions[j] - position) < reach * reach) out.insert(static_cast<std::int32_t>(j));
+  }
+  if (token)
+    for (std::int32_t user : corridorUsers(token->corridor)) out.insert(user);
+}
+
 }  // namespace corca

@@ -45,6 +45,12 @@ class AddressBook {
   void address(const Vec2& position, const CorridorToken* token,
                const std::vector<Vec2>& lastPositions, AgentSet& out) const;
 
+  // The same for a sender that knows the others' positions only roughly (the wall-clock loop,
+  // docs/realtime.md): agent j is addressed when within reach() + slack[j] of `position`.
+  void addressWithin(const Vec2& position, const CorridorToken* token,
+                     const std::vector<Vec2>& positions, const std::vector<double>& slack,
+                     AgentSet& out) const;
+
   // Adds the recipients of the outbox's addressed messages (the -MAPF joins, plans and
   // progress); its requests are range-delivered and covered by address().
   static void addRecipients(const FallbackOutbox& outbox, AgentSet& out);

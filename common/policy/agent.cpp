@@ -25,9 +25,16 @@ void Agent::selectNeighbours(const StaticWorld& world, const SelfState& self,
   const double rangeSq = world.params.observationRange * world.params.observationRange;
   std::vector<RankedNeighbour>& ranked = selected_.ranked;
   ranked.clear();
+  selected_.uncertain = false;
   for (const AgentState* s : seen) {
     const double d = absSq(s->position - self.position);
-    if (d < rangeSq) ranked.push_back(RankedNeighbour{d, s});
+    if (s->uncertainty > 0.0) {
+      // An aged state (wall-clock loop): it is seen as far as its disc may have grown.
+      const double reach = world.params.observationRange + s->uncertainty;
+      if (d < reach * reach) ranked.push_back(RankedNeighbour{d, s});
+    } else if (d < rangeSq) {
+      ranked.push_back(RankedNeighbour{d, s});
+    }
   }
   const auto nearerFirst = [](const RankedNeighbour& l, const RankedNeighbour& r) {
     return l.distSq != r.distSq ? l.distSq < r.distSq : l.state->id < r.state->id;
@@ -42,6 +49,7 @@ void Agent::selectNeighbours(const StaticWorld& world, const SelfState& self,
   for (const auto& [d, s] : ranked) {
     selected_.discs.push_back(MovingDisc{s->position, s->velocity});
     selected_.states.push_back(s);
+    selected_.uncertain = selected_.uncertain || s->uncertainty > 0.0;
   }
 }
 
@@ -113,7 +121,7 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
   const std::int32_t group = controller.group();
   for (const auto& [dist, s] : selected_.ranked) {
     const bool fellow = group >= 0 && s->fallbackGroup == group;
-    combinedRadii.push_back(memberCombinedRadius(fellow, world.params));
+    combinedRadii.push_back(memberCombinedRadius(fellow, world.params) + s->uncertainty);
   }
   d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
                                    selected_.discs, world.obstacles, world.grid, orca,
@@ -177,9 +185,16 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
                                                    waypoints_.onFinalLeg() && !yield.target);
     d.mode = parked ? AgentMode::kParked : AgentMode::kOrca;
   }
+  std::vector<double>& combinedRadii = orca_.combinedRadii;
+  combinedRadii.clear();
+  if (selected_.uncertain) {
+    // Keep clear of everywhere an aged neighbour may have got to since its state.
+    for (const AgentState* s : selected_.states)
+      combinedRadii.push_back(2.0 * world.params.velocityRadius() + s->uncertainty);
+  }
   d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
                                    selected_.discs, world.obstacles, world.grid, world.params,
-                                   orca_.scratch, orca_.walls);
+                                   orca_.scratch, orca_.walls, combinedRadii);
   return d;
 }
 

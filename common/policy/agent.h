@@ -95,6 +95,7 @@ class Agent {
     std::vector<RankedNeighbour> ranked;    // for the yield and the drift
     std::vector<MovingDisc> discs;          // for ORCA
     std::vector<const AgentState*> states;  // for the corridor tracker
+    bool uncertain = false;                 // one of them has aged (AgentState::uncertainty)
   };
   // The -MAPF fallback's share (behaviour.fallback only).
   struct Fallback {
@@ -106,6 +107,7 @@ class Agent {
   // ORCA's inputs beyond the neighbours and the map, and its scratch.
   struct Orca {
     std::vector<ObstacleSegment> walls;  // temporary walls (a corridor mouth while waiting)
+    std::vector<double> combinedRadii;   // per neighbour, when some have aged
     OrcaScratch scratch;
   };
 

@@ -36,6 +36,10 @@ struct AgentState {
   // held back by the token protocol, where no fallback starts.
   bool queueing = false;
   std::int32_t fallbackGroup = -1;
+  // Not on the wire: how much further than its position the receiver must assume the agent
+  // may be (m), for a state that has aged on its way (the wall-clock loop, common/realtime).
+  // Zero in lock-step, where every state is of the step just before.
+  double uncertainty = 0.0;
 };
 
 }  // namespace corca

@@ -43,6 +43,7 @@ struct LaunchFlags {
   std::string plan;
   int agentsPerProcess = 1;
   bool realtime = false;
+  std::string clock = "lockstep";
   double speed = 1.0;
   bool tolerateLoss = false;
   bool json = false;
@@ -91,6 +92,14 @@ void printSummary(const proto::RunResult& r, double peakRssMb, std::size_t agent
       "(%.3f ms/step, %.3f ms CPU/step); agent peak RSS %.1f MB\n",
       agentProcesses, r.startup_s(), r.step_ms_mean() > 0 ? 1e3 / r.step_ms_mean() : 0.0,
       r.step_ms_mean(), r.steps() > 0 ? 1e3 * r.runtime_cpu_s() / r.steps() : 0.0, peakRssMb);
+  if (r.has_realtime()) {
+    const proto::RealtimeSummary& t = r.realtime();
+    std::printf(
+        "  wall clock x%g: %lld cycles, %lld deadline misses; cycle start lag p50 %.2f ms, p99 "
+        "%.2f ms; neighbour state age p99 %.0f ms; closest centres %.3f m\n",
+        t.speed(), static_cast<long long>(t.cycles()), static_cast<long long>(t.deadline_misses()),
+        t.start_lag_p50_ms(), t.start_lag_p99_ms(), t.state_age_p99_ms(), t.min_separation());
+  }
 }
 
 class Launch {
@@ -99,6 +108,10 @@ class Launch {
 
   int run() {
     const auto launched = Clock::now();
+    if (flags_.realtime && flags_.clock == "wall")
+      throw flags::UsageError("--realtime paces lock-step; --clock wall runs in real time already");
+    if (flags_.speed != 1.0 && !flags_.realtime && flags_.clock != "wall")
+      throw flags::UsageError("--speed needs --realtime or --clock wall");
     const Params params = flags_.params.resolve();
     const io::Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
     if (!flags_.plan.empty()) {
@@ -130,8 +143,10 @@ class Launch {
     if (!flags_.plan.empty()) coordinator.insert(coordinator.end(), {"--plan", flags_.plan});
     std::vector<std::string> simhost = {siblingProgram("corca-simhost"), "--result",
                                         (logs_ / "result.json").string()};
-    if (flags_.realtime)
-      simhost.insert(simhost.end(), {"--realtime", "--speed", fmt::format("{:g}", flags_.speed)});
+    const bool wall = flags_.clock == "wall";
+    const std::string speed = fmt::format("{:g}", flags_.speed);
+    if (flags_.realtime) simhost.insert(simhost.end(), {"--realtime", "--speed", speed});
+    if (wall) simhost.insert(simhost.end(), {"--clock", "wall", "--speed", speed});
     std::string recordPath = flags_.record;
     if (recordPath.empty() && !flags_.picture.empty()) recordPath = (logs_ / "run.rec").string();
     if (!recordPath.empty()) {
@@ -161,6 +176,7 @@ class Launch {
         argv.insert(argv.end(), {"--id", block});
       else
         argv.insert(argv.end(), {"--ids", block});
+      if (wall) argv.insert(argv.end(), {"--clock", "wall", "--speed", speed});
       group_.start(withBus(argv), (logs_ / ("agent-" + block + ".out")).string(),
                    (logs_ / ("agent-" + block + ".log")).string());
     }
@@ -298,11 +314,17 @@ Command addLaunchCommand(CLI::App& parent) {
       ->check(flags::kPositiveInteger);
   c.app->add_option("--plan", flags->plan, "Hand out this `corca plan` file instead of planning")
       ->check(CLI::ExistingFile);
-  auto* realtime =
-      c.app->add_flag("--realtime", flags->realtime, "Pace steps at dt of wall-clock time");
-  c.app->add_option("--speed", flags->speed, "With --realtime: F times faster than real time")
-      ->check(CLI::PositiveNumber)
-      ->needs(realtime);
+  c.app->add_flag("--realtime", flags->realtime, "Pace steps at dt of wall-clock time");
+  c.app
+      ->add_option("--clock", flags->clock,
+                   "lockstep: the sim host steps everyone together; wall: every "
+                   "agent runs its own loop on the wall clock against a real-time "
+                   "world (docs/realtime.md)")
+      ->check(CLI::IsMember({"lockstep", "wall"}));
+  c.app
+      ->add_option("--speed", flags->speed,
+                   "With --realtime or --clock wall: F times faster than real time")
+      ->check(CLI::Range(0.01, 100.0));
   c.app->add_flag("--tolerate-loss", flags->tolerateLoss,
                   "Keep going when an agent process vanishes (its agents become obstacles)");
   c.app->add_flag("--json", flags->json, "Print the result as one JSON line");

@@ -1,0 +1,356 @@
+// corca-agent --clock wall (issue 21; docs/realtime.md): the agents of one robot (or a block of
+// simulated ones) on the process's own steady clock. Every cycle, at start + k dt / speed, it
+// reads the newest pose of each hosted robot and the newest state of each neighbour it has heard
+// of, decides with the same AgentBlock as the lock-step runtime, commands the bases and
+// publishes the states. It never waits for anybody: a late or silent neighbour only ages, which
+// costs speed (its disc grows) and never safety.
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "agent/agent_process.h"
+#include "common/config/behaviour.h"
+#include "common/engine/agent_block.h"
+#include "common/engine/audience.h"
+#include "common/realtime/cycle_schedule.h"
+#include "common/realtime/neighbour_memory.h"
+#include "dds/convert.h"
+#include "dds/fleet_setup.h"
+#include "dds/process_main.h"
+#include "dds/ready_roster.h"
+#include "dds/setup_cache.h"
+#include "dds/take.h"
+
+namespace corca::agent {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using dds::blockName;
+
+// A beacon (every process's states, to all) every this many cycles: what keeps everyone's idea
+// of where the others are fresh enough to address the states of every cycle to neighbours only.
+constexpr std::int64_t kBeaconCycles = 10;
+// Loop statistics travel to the world with every this many bundles (and the last one).
+constexpr std::int64_t kStatsCycles = 10;
+// Tokens older than this many cycles count as released (the one-step rule over a network whose
+// delay stays well below a cycle; the handshake of docs/corridor-tokens.md drops that bound).
+constexpr std::int64_t kTokenCycles = 2;
+
+bool finite(const Vec2& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y());
+}
+
+class WallAgent {
+ public:
+  WallAgent(const AgentOptions& options, const std::atomic<bool>& stop)
+      : options_(options), stop_(stop), participant_(busOptions(options)) {
+    setupReader_ = participant_.reader(dds::TopicKind::kSetup, wakeup_);
+    tickReader_ = participant_.reader(dds::TopicKind::kTick, wakeup_);
+    beaconReader_ = participant_.reader(dds::TopicKind::kBeacon, wakeup_);
+    readyWriter_ = participant_.writer(dds::TopicKind::kReady);
+    statesWriter_ = participant_.writer(dds::TopicKind::kStates);
+    beaconWriter_ = participant_.writer(dds::TopicKind::kBeacon);
+  }
+
+  int run() {
+    fleet_ = dds::obtainFleet(setupReader_, wakeup_, options_.process, options_.setupCache, stop_,
+                              name());
+    const Params& params = fleet_.world->params;
+    const auto agents = static_cast<std::int32_t>(fleet_.tasks.size());
+    if (options_.first + options_.count > agents)
+      throw std::runtime_error(membership::notInPlanText(options_.first, options_.count, agents));
+    if (behaviourOf(params.algorithm).fallback)
+      throw std::runtime_error(std::string("--clock wall does not run the -MAPF fallback yet (") +
+                               algorithmName(params.algorithm) + "); use --clock lockstep");
+    inboxReader_ = participant_.inboxReader(options_.first, wakeup_);
+    block_.emplace(fleet_.world, fleet_.tasks, fleet_.plan, options_.first, options_.count);
+    book_.emplace(params, fleet_.plan);
+    memory_.emplace(AgingRule{params.dt, params.maxSpeed, options_.clockSkew});
+    for (const AgentTask& t : fleet_.tasks) known_.push_back(t.start);
+    commands_.assign(block_->size(), Vec2::Zero());
+    poseTime_.assign(block_->size(), 0.0);
+    blind_.assign(block_->size(), false);
+
+    idl::Ready ready;
+    ready.first_agent(options_.first);
+    ready.agent_count(options_.count);
+    ready.run_id(fleet_.runId);
+    ready.pid(static_cast<std::int32_t>(::getpid()));
+    readyWriter_->write(&ready);
+    spdlog::info("{}: ready for run {} (wall clock, x{})", name(), fleet_.runId, options_.speed);
+
+    if (!awaitStart()) return kExitInterrupted;
+    return loop();
+  }
+
+ private:
+  static dds::BusOptions busOptions(const AgentOptions& o) {
+    dds::BusOptions b = o.process.bus;
+    b.name = "corca-agent " + blockName(o.first, o.count);
+    return b;
+  }
+  std::string name() const { return blockName(options_.first, options_.count); }
+
+  // The world's first frame says when cycle 0 is, on the system clock; the loop runs on the
+  // steady clock from the moment that corresponds to.
+  bool awaitStart() {
+    const auto deadline =
+        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
+    std::uint64_t seen = wakeup_.count();
+    while (!stop_) {
+      takeTicks();
+      if (tick_) {
+        const auto system = std::chrono::system_clock::now().time_since_epoch();
+        const auto offset = std::chrono::nanoseconds(tick_->start_ns()) -
+                            std::chrono::duration_cast<std::chrono::nanoseconds>(system);
+        start_ = Clock::now() + offset;
+        return true;
+      }
+      if (Clock::now() > deadline)
+        throw std::runtime_error(name() + ": no start from the world within " +
+                                 std::to_string(options_.process.waitSeconds) + " s (domain " +
+                                 std::to_string(options_.process.bus.domain) + ")");
+      seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+
+  // Wall seconds since cycle 0's start.
+  double wallNow() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  int loop() {
+    const Params& params = fleet_.world->params;
+    const CycleSchedule schedule(0.0, params.dt / options_.speed);
+    LoopTimer timer(schedule);
+    timer_ = &timer;
+    for (std::int64_t k = schedule.next(-1, wallNow());; k = schedule.next(k, wallNow())) {
+      std::this_thread::sleep_until(start_ +
+                                    std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(schedule.startOf(k))));
+      if (stop_) return kExitInterrupted;
+      timer.started(k, wallNow());
+      takeTicks();
+      if (tick_ && tick_->stop()) {
+        spdlog::info("{}: run over ({})", name(), tick_->stop_reason());
+        publish(k, true);
+        statesWriter_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+        if (dds::canLeaveNow(options_.process.bus.transport)) dds::leaveNow(0);
+        return 0;
+      }
+      cycle(k);
+      timer.published(k, wallNow());
+    }
+  }
+
+  void takeTicks() {
+    for (auto& [tick, info] : dds::takeAll<idl::Tick>(tickReader_))
+      if (!tick_ || tick.stop() || tick.time() >= tick_->time()) tick_ = std::move(tick);
+  }
+
+  void cycle(std::int64_t k) {
+    const Params& params = fleet_.world->params;
+    const double now = static_cast<double>(k) * params.dt;  // run time of this cycle
+    hearPeers(now);
+    sense(now);
+    const std::vector<AgentState>& view = memory_->view(now, options_.first, options_.count);
+    noteAges(view);
+
+    LocalBus bus(fleet_.world->grid.width() * params.cellSize,
+                 fleet_.world->grid.height() * params.cellSize,
+                 params.observationRange + std::min(memory_->largestUncertainty(), 1e3));
+    block_->publishTo(bus, k);
+    for (const AgentState& s : view) bus.publish(s);
+    for (const auto& [agent, byCycle] : tokens_) {
+      const auto it = byCycle.upper_bound(k - 1);
+      if (it == byCycle.begin()) continue;
+      const auto& [sent, token] = *std::prev(it);
+      if (sent >= k - kTokenCycles) bus.publish(token);
+    }
+    bus.advance();
+    block_->decide(k, bus);
+
+    const auto& decisions = block_->lastDecisions();
+    for (std::size_t i = 0; i < block_->size(); ++i)
+      commands_[i] = blind_[i] ? Vec2::Zero() : limited(decisions[i].velocity, commands_[i]);
+    block_->command(commands_);
+    publish(k, false);
+  }
+
+  // Velocity changes within what the base can do in one cycle (a_max dt).
+  Vec2 limited(const Vec2& wanted, const Vec2& previous) const {
+    const Params& params = fleet_.world->params;
+    Vec2 v = wanted;
+    const double speed = v.norm();
+    if (speed > params.maxSpeed) v *= params.maxSpeed / speed;
+    const Vec2 change = v - previous;
+    const double most = kMaxAcceleration * params.dt;
+    if (change.norm() > most) v = previous + change * (most / change.norm());
+    return v;
+  }
+  static constexpr double kMaxAcceleration = 2.0;  // m/s^2, the bases of issue 21's targets
+
+  // Every state addressed to this block, and the beacons, into the neighbour memory; tokens by
+  // the cycle they were sent in.
+  void hearPeers(double now) {
+    const double dt = fleet_.world->params.dt;
+    const auto hearBundle = [&](const idl::StateBundle& b) {
+      for (const idl::AgentState& raw : b.states()) {
+        const AgentState s = dds::fromIdl(raw);
+        if (block_->hosts(s.id) || s.id < 0 ||
+            static_cast<std::size_t>(s.id) >= fleet_.tasks.size())
+          continue;
+        if (!finite(s.position) || !finite(s.velocity)) {
+          if (badStates_++ == 0)
+            spdlog::warn("{}: ignoring a state of agent {} that is not finite", name(), s.id);
+          continue;
+        }
+        const double time = static_cast<double>(s.step) * dt;
+        if (memory_->hear(s, time, now) == NeighbourMemory::Heard::kClockAhead &&
+            clockWarned_.insert(s.id).second)
+          spdlog::warn(
+              "{}: agent {}'s clock runs {:.3f} s ahead, beyond the skew bound; treated as stale",
+              name(), s.id, time - now);
+      }
+      for (const idl::CorridorToken& t : b.tokens()) {
+        if (t.agent() < 0 || static_cast<std::size_t>(t.agent()) >= fleet_.tasks.size() ||
+            block_->hosts(t.agent()))
+          continue;
+        auto& byCycle = tokens_[t.agent()];
+        byCycle[t.sent_step()] = dds::fromIdl(t);
+        while (byCycle.size() > 4) byCycle.erase(byCycle.begin());
+      }
+    };
+    for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(inboxReader_)) hearBundle(bundle);
+    for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(beaconReader_))
+      if (bundle.first_agent() != options_.first) hearBundle(bundle);
+  }
+
+  // Each hosted robot's pose now: the world's newest frame moved on by the command the robot
+  // has held since. No pose for poseTimeout makes the robot blind: it is told to stop.
+  void sense(double now) {
+    for (std::size_t i = 0; i < block_->size(); ++i) {
+      const auto id = static_cast<std::size_t>(options_.first) + i;
+      if (tick_ && tick_->positions().size() >= 2 * (id + 1)) {
+        const Vec2 seen(tick_->positions()[2 * id], tick_->positions()[2 * id + 1]);
+        if (finite(seen) && tick_->time() >= poseTime_[i]) {
+          poseTime_[i] = tick_->time();
+          const double age = std::clamp(now - tick_->time(), 0.0, fleet_.world->params.dt);
+          block_->sense(i, seen + commands_[i] * age);
+        }
+      }
+      const bool blind = now - poseTime_[i] > options_.poseTimeout;
+      if (blind && !blind_[i])
+        spdlog::warn("{}: agent {} has had no pose for {:.2f} s: stopping it", name(), id,
+                     now - poseTime_[i]);
+      blind_[i] = blind;
+    }
+  }
+
+  // The ages of the neighbour states within reach of a hosted agent: what decisions used.
+  void noteAges(const std::vector<AgentState>& view) {
+    const double range = fleet_.world->params.observationRange;
+    const auto& ages = memory_->ages();
+    for (std::size_t n = 0; n < view.size(); ++n) {
+      for (std::size_t i = 0; i < block_->size(); ++i) {
+        const double reach = range + view[n].uncertainty;
+        if (absSq(view[n].position - block_->positions()[i]) < reach * reach) {
+          ageStats_.add(ages[n]);
+          break;
+        }
+      }
+    }
+  }
+
+  void publish(std::int64_t k, bool last) {
+    const Params& params = fleet_.world->params;
+    // Where everyone may be: hosted agents exactly, the others as the memory has them.
+    std::vector<double> slack(known_.size(), 0.0);
+    const double now = static_cast<double>(k) * params.dt;
+    for (std::size_t j = 0; j < known_.size(); ++j) slack[j] = params.maxSpeed * now;
+    for (const AgentState& s : memory_->view(now, options_.first, options_.count)) {
+      const auto j = static_cast<std::size_t>(s.id);
+      known_[j] = s.position;
+      slack[j] = s.uncertainty;
+    }
+    for (double& s : slack) s += 2.0 * params.maxSpeed * params.dt;
+    AgentSet audience(known_.size());
+    const auto& decisions = block_->lastDecisions();
+    for (std::size_t i = 0; i < block_->size(); ++i) {
+      const CorridorToken* token = decisions[i].token ? &*decisions[i].token : nullptr;
+      book_->addressWithin(block_->positions()[i], token, known_, slack, audience);
+    }
+    audience.erase(options_.first, options_.count);
+
+    idl::StateBundle bundle;
+    bundle.first_agent(options_.first);
+    bundle.step(k);
+    bundle.audience(audience.words());
+    for (const AgentState& s : block_->states(k)) bundle.states().push_back(dds::toIdl(s));
+    for (const CorridorToken& t : block_->tokens()) bundle.tokens().push_back(dds::toIdl(t, k));
+    if (last || k % kStatsCycles == 0) {
+      LoopStats stats = timer_->stats();
+      stats.stateAge = ageStats_;
+      dds::addLoopStats(stats, bundle);
+    }
+    write(statesWriter_, bundle);
+    if (last) return;
+    if (k % kBeaconCycles == 0) write(beaconWriter_, bundle);
+    if (!tick_) return;
+    for (std::size_t p = 0; p < tick_->process_first().size(); ++p) {
+      const std::int32_t first = tick_->process_first()[p];
+      if (first != options_.first && audience.intersects(first, tick_->process_count()[p]))
+        write(participant_.inboxWriter(first), bundle);
+    }
+  }
+
+  void write(fdds::DataWriter* writer, idl::StateBundle& bundle) {
+    if (writer->write(&bundle, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown) !=
+        ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error(name() + ": cannot publish the states of cycle " +
+                               std::to_string(bundle.step()));
+  }
+
+  AgentOptions options_;
+  const std::atomic<bool>& stop_;
+  dds::Wakeup wakeup_;
+  dds::Participant participant_;
+  fdds::DataReader* setupReader_ = nullptr;
+  fdds::DataReader* tickReader_ = nullptr;
+  fdds::DataReader* beaconReader_ = nullptr;
+  fdds::DataReader* inboxReader_ = nullptr;
+  fdds::DataWriter* readyWriter_ = nullptr;
+  fdds::DataWriter* statesWriter_ = nullptr;
+  fdds::DataWriter* beaconWriter_ = nullptr;
+  dds::Fleet fleet_;
+  std::optional<AgentBlock> block_;
+  std::optional<AddressBook> book_;
+  std::optional<NeighbourMemory> memory_;
+  std::optional<idl::Tick> tick_;  // the world's newest frame
+  Clock::time_point start_;
+  const LoopTimer* timer_ = nullptr;
+  DurationHistogram ageStats_{LoopStats::kStateAgeBinSeconds};
+  std::vector<Vec2> known_;       // every agent's position as last known here
+  std::vector<Vec2> commands_;    // per hosted agent, the velocity its base was last told
+  std::vector<double> poseTime_;  // run time of its newest pose
+  std::vector<bool> blind_;
+  std::map<std::int32_t, std::map<std::int64_t, CorridorToken>> tokens_;  // by sender, cycle
+  std::set<std::int32_t> clockWarned_;
+  std::int64_t badStates_ = 0;
+};
+
+}  // namespace
+
+int runWallAgent(const AgentOptions& options, const std::atomic<bool>& stop) {
+  WallAgent agent(options, stop);
+  return agent.run();
+}
+
+}  // namespace corca::agent

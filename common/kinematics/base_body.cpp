@@ -8,10 +8,6 @@
 namespace corca {
 namespace {
 
-double stepTowards(double from, double to, double maxStep) {
-  return from + std::clamp(to - from, -maxStep, maxStep);
-}
-
 bool sameCommand(const BaseCommand& a, const BaseCommand& b) {
   return a.vx == b.vx && a.vy == b.vy && a.omega == b.omega;
 }

@@ -27,6 +27,10 @@ std::string baseKindNames() {
          baseKindName(BaseKind::kDifferential);
 }
 
+std::string unknownBaseKind(std::string_view name) {
+  return "unknown base kind \"" + std::string(name) + "\" (expected " + baseKindNames() + ")";
+}
+
 std::optional<std::string> checkBaseLimits(const BaseLimits& limits) {
   const std::pair<const char*, double> fields[] = {
       {"max_speed", limits.maxSpeed},

@@ -10,6 +10,8 @@
 // heading and omega; that belongs to the robot interface, not here.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,11 +27,13 @@ enum class BaseKind {
 
 // "holonomic" or "diff-drive".
 const char* baseKindName(BaseKind kind);
-// The kind a name denotes, or nullopt for anything else (the caller names the bad text, with
-// baseKindNames() as the choices).
+// The kind a name denotes, or nullopt for anything else.
 std::optional<BaseKind> parseBaseKind(std::string_view name);
 // "holonomic, diff-drive".
 std::string baseKindNames();
+// The one error for a name parseBaseKind() refuses, for the caller to prefix with where it came
+// from (flag, file and line, agent): `unknown base kind "x" (expected holonomic, diff-drive)`.
+std::string unknownBaseKind(std::string_view name);
 
 // Limits of a base, the targets as defaults. maxAccel bounds the change of the linear
 // velocity vector for a holonomic base and of vx for a differential one.
@@ -63,6 +67,11 @@ inline Vec2 worldVelocity(const BaseCommand& c, double heading) {
   const double ch = std::cos(heading);
   const double sh = std::sin(heading);
   return Vec2(ch * c.vx - sh * c.vy, sh * c.vx + ch * c.vy);
+}
+
+// `from` moved towards `to` by at most `maxStep`: a rate limit applied over one step.
+inline double stepTowards(double from, double to, double maxStep) {
+  return from + std::clamp(to - from, -maxStep, maxStep);
 }
 
 // The angle a wrapped into (-pi, pi].

@@ -21,10 +21,6 @@ constexpr double kBuildSlack = 1e-3;
 constexpr int kShrinkRounds = 12;
 constexpr double kShrinkFactor = 0.85;
 
-double stepTowards(double from, double to, double maxStep) {
-  return from + std::clamp(to - from, -maxStep, maxStep);
-}
-
 double gap(double angleLeft) {
   return 2.0 * std::sin(0.5 * std::abs(angleLeft));
 }
@@ -310,7 +306,7 @@ double trackingErrorBound(const TrackerConfig& config, const Vec2& desired, doub
     const double change = (desired - worldVelocity(current, heading)).norm();
     return change * change / (2.0 * config.limits.maxAccel) + change * config.delay;
   }
-  if (speed <= 1e-9) return rampLag(config, current.vx, 0.0);
+  if (speed <= kNoDirectionSpeed) return rampLag(config, current.vx, 0.0);
   const AxisAlignment a = alignAxis(desired, heading);
   return speedBound(config, current.vx, a.sign * speed,
                     turnCost(config, a.axisError, current.omega));

@@ -65,9 +65,10 @@ struct TrackableSet {
 // the disc of velocities within maxAccel x cycle of the current one (each reached within one
 // cycle, error at most maxAccel cycle^2 / 2 + maxAccel cycle delay, shrunk should that exceed
 // eps). Differential: the convex hull of the ends of the speed ranges along `directions` axes
-// spread over the half turn, shrunk towards `best` until the bound holds at the midpoint and
-// quarter points of every edge (a point inside lies on an axis between two boundary points of
-// one speed range, so the whole polygon is trackable once its boundary is).
+// spread over the half turn (denser near the heading), whose edges are pulled in towards `best`
+// until the bound holds at the corners and midpoint of every edge (a point inside lies on an
+// axis between two boundary points of one speed range, so the whole polygon is trackable once
+// its boundary is; the boundary is checked at those points, not everywhere).
 TrackableSet trackableSet(const TrackerConfig& config, double heading, const BaseCommand& current,
                           int directions = 17);
 

@@ -7,13 +7,6 @@
 namespace corca {
 namespace {
 
-// Below this speed (m/s) a desired velocity has no direction worth turning to.
-constexpr double kNoDirection = 1e-9;
-
-double stepTowards(double from, double to, double maxStep) {
-  return from + std::clamp(to - from, -maxStep, maxStep);
-}
-
 BaseCommand trackHolonomic(const TrackerConfig& c, const Vec2& desired, double heading,
                            const BaseCommand& current) {
   const Vec2 now = worldVelocity(current, heading);
@@ -35,7 +28,7 @@ BaseCommand trackDifferential(const TrackerConfig& c, const Vec2& desired, doubl
   double speedTarget = 0.0;
   double turnRate = 0.0;
   const double speed = desired.norm();
-  if (speed > kNoDirection) {
+  if (speed > kNoDirectionSpeed) {
     const AxisAlignment a = alignAxis(desired, heading);
     speedTarget = a.sign * speed;
     turnRate = turnTarget(c, a.axisError);

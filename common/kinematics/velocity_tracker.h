@@ -27,6 +27,10 @@ namespace corca {
 // (docs/realtime.md, "Why the margin covers delay, noise and tracking error").
 inline constexpr double kMaxTrackingError = 0.05;
 
+// Below this speed (m/s) a desired velocity has no direction worth turning to: a differential
+// base brakes without turning.
+inline constexpr double kNoDirectionSpeed = 1e-9;
+
 struct TrackerConfig {
   BaseKind kind = BaseKind::kHolonomic;
   BaseLimits limits;

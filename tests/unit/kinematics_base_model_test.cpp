@@ -17,6 +17,8 @@ TEST(KinematicsBaseModel, BaseKindNamesRoundTripAndNothingElseParses) {
   for (const char* bad : {"", "diff_drive", "Holonomic", "differential", "holonomic "})
     EXPECT_FALSE(parseBaseKind(bad).has_value()) << bad;
   EXPECT_EQ(baseKindNames(), "holonomic, diff-drive");
+  EXPECT_EQ(unknownBaseKind("diff_drive"),
+            "unknown base kind \"diff_drive\" (expected holonomic, diff-drive)");
 }
 
 TEST(KinematicsBaseModel, LimitsMustBePositiveNumbersNamingTheField) {

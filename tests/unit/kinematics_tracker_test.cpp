@@ -215,5 +215,30 @@ TEST(KinematicsTracker, SetHalfPlanesWorkAsHardLinesOfTheLinearProgram) {
   EXPECT_LE(trackingErrorBound(c, v, heading, {}), c.trackingError + 1e-9);
 }
 
+TEST(KinematicsTracker, DifferentialBaseReachesGoalsInEveryDirectionThroughItsSet) {
+  // The agent's recipe without neighbours: the set as hard lines, the program's answer tracked.
+  // From rest facing +x, goals 5 m away ahead, aside and behind are reached (within the goal
+  // tolerance) in under 8 s; slowing onto the goal alone takes a holonomic agent about 6.3 s.
+  const TrackerConfig c = diffDriveTracker(0.02);
+  for (const double goalAngle : {0.0, 1.0, 2.0, 3.1, -1.6}) {
+    const Vec2 goal = 5.0 * Vec2(std::cos(goalAngle), std::sin(goalAngle));
+    BaseBody body(c.kind, c.limits, c.delay, Pose2{});
+    BaseCommand previous;
+    std::vector<HalfPlane> scratch;
+    int cycle = 0;
+    for (; cycle < 80 && (goal - body.pose().position).norm() >= 0.1; ++cycle) {
+      const Vec2 toGoal = goal - body.pose().position;
+      const Vec2 preferred = toGoal.normalized() * std::min(1.0, toGoal.norm());
+      const TrackableSet set = trackableSet(c, body.pose().heading, previous);
+      ASSERT_FALSE(set.halfPlanes.empty()) << "goal angle " << goalAngle << " cycle " << cycle;
+      const Vec2 u = solveVelocity(set.halfPlanes, set.halfPlanes.size(), 1.0, preferred, scratch);
+      previous = trackVelocity(c, u, body.pose().heading, previous);
+      body.command(cycle * c.cycle, previous);
+      body.advanceTo((cycle + 1) * c.cycle, kTrackerStep);
+    }
+    EXPECT_LT(cycle, 80) << "goal angle " << goalAngle;
+  }
+}
+
 }  // namespace
 }  // namespace corca

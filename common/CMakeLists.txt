@@ -20,6 +20,7 @@ corca_module(engine PUBLIC config geometry map orca plan policy protocol world)
 corca_module(membership)
 corca_module(faults PRIVATE random)
 corca_module(realtime PUBLIC geometry protocol)
+corca_module(kinematics PUBLIC geometry map orca PRIVATE random)
 
 # Every module, for what uses the whole core (the unit tests).
 add_library(corca_core INTERFACE)

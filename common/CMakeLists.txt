@@ -19,6 +19,7 @@ corca_module(policy PUBLIC config fallback orca plan planning protocol world)
 corca_module(engine PUBLIC config geometry map orca plan policy protocol world)
 corca_module(membership)
 corca_module(faults PRIVATE random)
+corca_module(robot)
 
 # Every module, for what uses the whole core (the unit tests).
 add_library(corca_core INTERFACE)

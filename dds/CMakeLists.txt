@@ -18,5 +18,7 @@ target_link_libraries(
   PUBLIC corca_dds_flags corca_idl corca_proto corca_map corca_membership corca_plan
          corca_process corca_protocol corca_world spdlog::spdlog
   PRIVATE corca_io)
+# The ROS 2 robot interface (robot_link.h, base_link.h): its types and its pure pose rules.
+target_link_libraries(corca_dds PUBLIC corca_robot PRIVATE corca_ros_idl)
 corca_layer(dds TARGET corca_dds SOURCES dds)
 corca_unity(corca_dds)

@@ -64,6 +64,9 @@ class Participant : public eprosima::fastdds::dds::DomainParticipantListener {
   void onPeerChange(
       std::function<void(const eprosima::fastrtps::rtps::GuidPrefix_t&, bool gone)> callback);
   eprosima::fastrtps::rtps::GuidPrefix_t prefix() const;
+  // The Fast DDS participant itself, for endpoints that are not corca topics (the ROS 2 robot
+  // interface, dds/robot_link.h): one participant per process, whatever it talks to.
+  eprosima::fastdds::dds::DomainParticipant* domainParticipant() const { return participant_; }
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;

@@ -26,3 +26,30 @@ target_link_libraries(corca_idl PUBLIC fastrtps fastcdr)
 # Generated code is not ours to warn about (and Fast CDR 1.0.26 trips -Wpedantic in C++20).
 target_compile_options(corca_idl PRIVATE -Wno-pedantic -Wno-error -w)
 corca_layer(idl TARGET corca_idl GENERATED idl)
+
+# ROS 2's message types (idl/ros2, docs/robot-interface.md) under the DDS type names ROS 2 uses,
+# a layer of their own: only the robot interface needs them.
+set(CORCA_ROS_IDL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/ros2)
+set(CORCA_ROS_IDL_FILES builtin_interfaces std_msgs geometry_msgs nav_msgs)
+# Its own root, so that linking corca_idl does not reach these headers.
+set(CORCA_ROS_IDL_ROOT ${CMAKE_CURRENT_BINARY_DIR}/ros_generated)
+set(CORCA_ROS_IDL_OUT ${CORCA_ROS_IDL_ROOT}/idl/ros2)
+set(CORCA_ROS_IDL)
+set(CORCA_ROS_IDL_SOURCES)
+foreach(name IN LISTS CORCA_ROS_IDL_FILES)
+  list(APPEND CORCA_ROS_IDL ${CORCA_ROS_IDL_DIR}/${name}.idl)
+  list(APPEND CORCA_ROS_IDL_SOURCES ${CORCA_ROS_IDL_OUT}/${name}.cxx
+       ${CORCA_ROS_IDL_OUT}/${name}PubSubTypes.cxx)
+endforeach()
+add_custom_command(
+  OUTPUT ${CORCA_ROS_IDL_SOURCES}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CORCA_ROS_IDL_OUT}
+  COMMAND ${FASTDDSGEN} -replace -I ${CORCA_ROS_IDL_DIR} -d ${CORCA_ROS_IDL_OUT} ${CORCA_ROS_IDL}
+  DEPENDS ${CORCA_ROS_IDL}
+  COMMENT "fastddsgen idl/ros2"
+  VERBATIM)
+add_library(corca_ros_idl STATIC ${CORCA_ROS_IDL_SOURCES})
+target_include_directories(corca_ros_idl PUBLIC ${CORCA_ROS_IDL_ROOT})
+target_link_libraries(corca_ros_idl PUBLIC fastrtps fastcdr)
+target_compile_options(corca_ros_idl PRIVATE -Wno-pedantic -Wno-error -w)
+corca_layer(ros_idl TARGET corca_ros_idl GENERATED idl/ros2)

@@ -43,7 +43,9 @@ endif()
 file(GLOB CORCA_DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dds/*_test.cpp)
 if(CORCA_DDS_TESTS)
   add_executable(corca_dds_tests ${CORCA_DDS_TESTS})
-  target_link_libraries(corca_dds_tests PRIVATE corca_idl GTest::gtest_main)
+  # corca_ros_idl, corca_robot, corca_dds: the ROS 2 robot interface (tests/dds/ros_*_test.cpp).
+  target_link_libraries(corca_dds_tests PRIVATE corca_idl corca_ros_idl corca_robot corca_dds
+                                                GTest::gtest_main)
   corca_layer(dds_tests TARGET corca_dds_tests SOURCES tests/dds)
   gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
 endif()

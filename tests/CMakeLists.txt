@@ -90,3 +90,6 @@ add_test(NAME layers.checker_self_test
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)
 set_tests_properties(layers.includes layers.checker_self_test PROPERTIES LABELS layers)
 add_subdirectory(layers)
+
+# Interoperation with another DDS: a robot base on Cyclone DDS against a RobotLink on Fast DDS.
+add_subdirectory(interop)

@@ -1,0 +1,161 @@
+// The Fast DDS side of the interoperation test (issue 21 item 5; docs/robot-interface.md
+// "Another DDS"): an agent's RobotLink commands one robot's base, which another middleware plays
+// (tests/interop/cyclone_base.c on Cyclone DDS), and checks that the odometry that comes back
+// moves as commanded: first a translation in the base frame, then a turn on the spot.
+//
+// Exits 0 when both motions come back within tolerance, 1 when they do not, 2 on bad flags (a
+// namespace, topic, frame or odometry origin that does not parse: one line naming it), 4 when no
+// base answers within --timeout.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "common/robot/frames.h"
+#include "common/robot/pose_filter.h"
+#include "dds/participant.h"
+#include "dds/robot_link.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+struct Check {
+  corca::dds::RobotLink& link;
+  corca::robot::PoseFilter filter;
+  std::string robot;
+
+  // Feeds every new pose to the filter; a warning the first time each kind is ignored.
+  void poll() {
+    for (const auto& pose : link.poll(wallSeconds())) {
+      const auto outcome = filter.offer(pose.pose);
+      if (outcome.first && outcome.verdict != corca::robot::PoseVerdict::kAccepted)
+        std::fprintf(stderr, "robot %s: pose ignored (%s), counting further ones\n", robot.c_str(),
+                     outcome.verdict == corca::robot::PoseVerdict::kJump ? "jump" : "not usable");
+    }
+  }
+
+  // Commands (vx, vy, omega) at 10 Hz for `seconds`, then zero until the base has stopped.
+  void drive(double vx, double vy, double omega, double seconds) {
+    const auto start = Clock::now();
+    auto next = start;
+    while (Clock::now() - start < std::chrono::duration<double>(seconds)) {
+      link.publishCommand(vx, vy, omega, wallSeconds());
+      next += std::chrono::milliseconds(100);
+      while (Clock::now() < next) {
+        poll();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    }
+    for (int i = 0; i < 10; ++i) {
+      link.publishCommand(0.0, 0.0, 0.0, wallSeconds());
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      poll();
+    }
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Commands a robot base over ROS 2's topics and checks its odometry"};
+  corca::dds::RobotInterfaceOptions options;
+  corca::dds::BusOptions bus;
+  bus.name = "corca-ros-interop";
+  std::string origin = "0,0,0";
+  double speed = 0.4;
+  double turn = 0.8;
+  double seconds = 2.0;
+  double timeout = 30.0;
+  app.add_option("--ns", options.ns, "the robot's ROS 2 namespace")->required();
+  app.add_option("--cmd-topic", options.command_topic, "command topic (relative to --ns)");
+  app.add_option("--odom-origin", origin, "the odometry origin in the map: x,y,yaw");
+  app.add_option("--domain", bus.domain, "DDS domain");
+  app.add_option("--speed", speed, "m/s of the translation (ahead and left, each half)");
+  app.add_option("--turn", turn, "rad/s of the turn");
+  app.add_option("--seconds", seconds, "length of each motion");
+  app.add_option("--timeout", timeout, "seconds to wait for the base");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  std::string error;
+  const auto map = corca::robot::parseFrameMap(origin, error);
+  if (!map) {
+    std::fprintf(stderr, "ros_interop_check: %s\n", error.c_str());
+    return 2;
+  }
+  options.odom_to_map = *map;
+
+  try {
+    corca::dds::Participant participant(bus);
+    corca::dds::RobotLink link(participant.domainParticipant(), options);
+    corca::robot::PoseFilterParams filterParams;
+    filterParams.max_speed = 2.0 * speed + 0.5;
+    Check check{link, corca::robot::PoseFilter(filterParams), options.ns};
+
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
+    while (Clock::now() < deadline && (link.matchedCommandReaders() == 0 || !check.filter.pose())) {
+      check.poll();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (link.matchedCommandReaders() == 0 || !check.filter.pose()) {
+      std::fprintf(stderr, "ros_interop_check: no base on %s / %s within %.0f s\n",
+                   link.topics().command.c_str(), link.topics().pose.c_str(), timeout);
+      return 4;
+    }
+    std::printf("matched %s and %s\n", link.topics().command.c_str(), link.topics().pose.c_str());
+
+    // Translation: half the speed ahead, half to the left, in the base frame.
+    const auto before = check.filter.pose()->pose;
+    const double vx = speed * std::sqrt(0.5);
+    const double vy = speed * std::sqrt(0.5);
+    check.drive(vx, vy, 0.0, seconds);
+    const auto moved = check.filter.pose()->pose;
+    const corca::robot::PlanarVelocity inMap =
+        corca::robot::baseToMap({vx * seconds, vy * seconds}, before.yaw);
+    const double dx = moved.x - before.x;
+    const double dy = moved.y - before.y;
+    const double miss = std::hypot(dx - inMap.x, dy - inMap.y);
+    std::printf("translation: moved (%.3f, %.3f), commanded (%.3f, %.3f), off by %.3f m\n", dx, dy,
+                inMap.x, inMap.y, miss);
+
+    // Turn on the spot.
+    check.drive(0.0, 0.0, turn, seconds);
+    const auto turned = check.filter.pose()->pose;
+    const double dyaw = corca::robot::wrapAngle(turned.yaw - moved.yaw);
+    const double yawMiss = std::abs(corca::robot::wrapAngle(dyaw - turn * seconds));
+    const double drift = std::hypot(turned.x - moved.x, turned.y - moved.y);
+    std::printf("turn: %.3f rad, commanded %.3f, off by %.3f rad, drifted %.3f m\n", dyaw,
+                turn * seconds, yawMiss, drift);
+
+    using corca::robot::PoseVerdict;
+    std::printf("poses: %lld accepted, %lld not finite, %lld late, %lld jumps\n",
+                static_cast<long long>(check.filter.count(PoseVerdict::kAccepted)),
+                static_cast<long long>(check.filter.count(PoseVerdict::kNotFinite)),
+                static_cast<long long>(check.filter.count(PoseVerdict::kNotNewer)),
+                static_cast<long long>(check.filter.count(PoseVerdict::kJump)));
+    // Commands and odometry each cross a process boundary and the base integrates at 50 Hz:
+    // allow 0.15 s of motion either way, plus 10 %.
+    const double distance = speed * seconds;
+    const bool ok = miss <= 0.15 * speed + 0.1 * distance &&
+                    yawMiss <= 0.15 * turn + 0.1 * turn * seconds && drift <= 0.05 &&
+                    check.filter.count(PoseVerdict::kJump) == 0;
+    std::printf("%s\n", ok ? "PASS" : "FAIL");
+    return ok ? 0 : 1;
+  } catch (const corca::dds::BadRobotInterface& e) {
+    std::fprintf(stderr, "ros_interop_check: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ros_interop_check: %s\n", e.what());
+    return 4;
+  }
+}

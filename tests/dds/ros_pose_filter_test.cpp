@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "common/robot/pose_filter.h"
+#include "common/robot/pose_log.h"
 
 namespace {
 
@@ -148,6 +149,54 @@ TEST(RosPoseFilter, BlindWithoutAnAcceptedPoseForTheBound) {
   EXPECT_EQ(filter.offer(next).verdict, PoseVerdict::kAccepted);
   EXPECT_FALSE(filter.blind(3.7));
   EXPECT_TRUE(filter.blind(std::numeric_limits<double>::quiet_NaN()));
+}
+
+}  // namespace
+
+namespace {
+
+using corca::robot::BlindWatch;
+using corca::robot::poseSummary;
+using corca::robot::poseWarning;
+
+TEST(RosPoseLog, FirstIgnoredPoseOfEachKindIsALineNamingTheRobotThenCounts) {
+  PoseFilter filter(params());
+  filter.offer(at(0.0, 0.0, 0.0));
+  const auto first = poseWarning("robot7", filter.offer(at(9.0, 0.0, 0.1)));
+  ASSERT_TRUE(first);
+  EXPECT_EQ(*first, "robot robot7: pose ignored (jump); further ones are counted");
+  EXPECT_FALSE(poseWarning("robot7", filter.offer(at(19.0, 0.0, 0.2))));
+  const auto nan = poseWarning("robot7", filter.offer(at(std::nan(""), 0.0, 0.3)));
+  ASSERT_TRUE(nan);
+  EXPECT_NE(nan->find("not finite"), std::string::npos);
+  EXPECT_FALSE(poseWarning("robot7", filter.offer(at(0.05, 0.0, 0.3))));  // accepted
+  EXPECT_EQ(poseSummary("robot7", filter),
+            "robot robot7: 2 poses accepted, 3 ignored (1 not finite, 0 not newer, 2 jumps), 0 "
+            "re-anchored");
+}
+
+TEST(RosPoseLog, ReanchoringIsAlwaysLogged) {
+  PoseFilterParams p = params();
+  p.reanchor_count = 2;
+  PoseFilter filter(p);
+  filter.offer(at(0.0, 0.0, 0.0));
+  filter.offer(at(9.0, 0.0, 0.1));
+  const auto line = poseWarning("r1", filter.offer(at(9.0, 0.0, 0.2)));
+  ASSERT_TRUE(line);
+  EXPECT_NE(line->find("re-anchored"), std::string::npos);
+}
+
+TEST(RosPoseLog, BlindChangesAreLoggedOnce) {
+  BlindWatch watch;
+  EXPECT_FALSE(watch.update("r1", false, 0.5));
+  const auto blind = watch.update("r1", true, 0.5);
+  ASSERT_TRUE(blind);
+  EXPECT_NE(blind->find("robot r1: blind"), std::string::npos);
+  EXPECT_NE(blind->find("commanding zero"), std::string::npos);
+  EXPECT_FALSE(watch.update("r1", true, 0.5));
+  const auto sees = watch.update("r1", false, 0.5);
+  ASSERT_TRUE(sees);
+  EXPECT_EQ(*sees, "robot r1: sees again");
 }
 
 }  // namespace

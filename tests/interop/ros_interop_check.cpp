@@ -1,7 +1,7 @@
 // The Fast DDS side of the interoperation test (issue 21 item 5; docs/robot-interface.md
 // "Another DDS"): an agent's RobotLink commands one robot's base, which another middleware plays
 // (tests/interop/cyclone_base.c on Cyclone DDS), and checks that the odometry that comes back
-// moves as commanded: first a translation in the base frame, then a turn on the spot.
+// moves as commanded: first a turn on the spot, then a translation in the base frame.
 //
 // Exits 0 when both motions come back within tolerance, 1 when they do not, 2 on bad flags (a
 // namespace, topic, frame or odometry origin that does not parse: one line naming it), 4 when no
@@ -16,6 +16,7 @@
 
 #include "common/robot/frames.h"
 #include "common/robot/pose_filter.h"
+#include "common/robot/pose_log.h"
 #include "dds/participant.h"
 #include "dds/robot_link.h"
 
@@ -32,13 +33,11 @@ struct Check {
   corca::robot::PoseFilter filter;
   std::string robot;
 
-  // Feeds every new pose to the filter; a warning the first time each kind is ignored.
+  // Feeds every new pose to the filter, logging what common/robot/pose_log.h says to.
   void poll() {
     for (const auto& pose : link.poll(wallSeconds())) {
-      const auto outcome = filter.offer(pose.pose);
-      if (outcome.first && outcome.verdict != corca::robot::PoseVerdict::kAccepted)
-        std::fprintf(stderr, "robot %s: pose ignored (%s), counting further ones\n", robot.c_str(),
-                     outcome.verdict == corca::robot::PoseVerdict::kJump ? "jump" : "not usable");
+      if (auto line = corca::robot::poseWarning(robot, filter.offer(pose.pose)))
+        std::fprintf(stderr, "%s\n", line->c_str());
     }
   }
 
@@ -114,8 +113,19 @@ int main(int argc, char** argv) {
     }
     std::printf("matched %s and %s\n", link.topics().command.c_str(), link.topics().pose.c_str());
 
+    // Turn on the spot first, so that the translation after it shows the base takes its command
+    // in its own frame, not in the odometry's.
+    const auto start = check.filter.pose()->pose;
+    check.drive(0.0, 0.0, turn, seconds);
+    const auto turned = check.filter.pose()->pose;
+    const double dyaw = corca::robot::wrapAngle(turned.yaw - start.yaw);
+    const double yawMiss = std::abs(corca::robot::wrapAngle(dyaw - turn * seconds));
+    const double drift = std::hypot(turned.x - start.x, turned.y - start.y);
+    std::printf("turn: %.3f rad, commanded %.3f, off by %.3f rad, drifted %.3f m\n", dyaw,
+                turn * seconds, yawMiss, drift);
+
     // Translation: half the speed ahead, half to the left, in the base frame.
-    const auto before = check.filter.pose()->pose;
+    const auto before = turned;
     const double vx = speed * std::sqrt(0.5);
     const double vy = speed * std::sqrt(0.5);
     check.drive(vx, vy, 0.0, seconds);
@@ -128,21 +138,8 @@ int main(int argc, char** argv) {
     std::printf("translation: moved (%.3f, %.3f), commanded (%.3f, %.3f), off by %.3f m\n", dx, dy,
                 inMap.x, inMap.y, miss);
 
-    // Turn on the spot.
-    check.drive(0.0, 0.0, turn, seconds);
-    const auto turned = check.filter.pose()->pose;
-    const double dyaw = corca::robot::wrapAngle(turned.yaw - moved.yaw);
-    const double yawMiss = std::abs(corca::robot::wrapAngle(dyaw - turn * seconds));
-    const double drift = std::hypot(turned.x - moved.x, turned.y - moved.y);
-    std::printf("turn: %.3f rad, commanded %.3f, off by %.3f rad, drifted %.3f m\n", dyaw,
-                turn * seconds, yawMiss, drift);
-
     using corca::robot::PoseVerdict;
-    std::printf("poses: %lld accepted, %lld not finite, %lld late, %lld jumps\n",
-                static_cast<long long>(check.filter.count(PoseVerdict::kAccepted)),
-                static_cast<long long>(check.filter.count(PoseVerdict::kNotFinite)),
-                static_cast<long long>(check.filter.count(PoseVerdict::kNotNewer)),
-                static_cast<long long>(check.filter.count(PoseVerdict::kJump)));
+    std::printf("%s\n", corca::robot::poseSummary(check.robot, check.filter).c_str());
     // Commands and odometry each cross a process boundary and the base integrates at 50 Hz:
     // allow 0.15 s of motion either way, plus 10 %.
     const double distance = speed * seconds;

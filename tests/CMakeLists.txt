@@ -47,7 +47,9 @@ if(CORCA_DDS_TESTS)
   target_link_libraries(corca_dds_tests PRIVATE corca_idl corca_ros_idl corca_robot corca_dds
                                                 GTest::gtest_main)
   corca_layer(dds_tests TARGET corca_dds_tests SOURCES tests/dds)
-  gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
+  # The robot link's tests start Fast DDS participants: see CORCA_DDS_TEST_ENV above.
+  gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds
+                                                                      ${CORCA_DDS_TEST_ENV})
 endif()
 
 # DDS integration: the real coordinator, sim host and agent processes over Fast DDS (launch

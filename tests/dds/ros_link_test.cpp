@@ -1,6 +1,7 @@
 // RobotLink and BaseLink over real Fast DDS (two participants of one process on loopback, DDS
-// domain 141): commands reach the base with ROS 2's topic names, the base's odometry or map pose
-// comes back on the map frame, and bad names are refused naming them.
+// domain 141, a namespace per test so that ctest -j may run them side by side): commands reach the
+// base with ROS 2's topic names, the base's odometry or map pose comes back on the map frame, and
+// bad names are refused naming them.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -79,11 +80,11 @@ TEST(RosLink, BadNamesAndFramesAreRefusedNamingThem) {
   EXPECT_TRUE(refused(options, "odometry frame"));
 }
 
-void commandsAndOdometryRoundTrip(CommandType commandType, PoseSource source) {
+void commandsAndOdometryRoundTrip(const char* ns, CommandType commandType, PoseSource source) {
   Participant agentSide(bus("ros-link-agent"));
   Participant baseSide(bus("ros-link-base"));
   RobotInterfaceOptions options;
-  options.ns = "/robot3";
+  options.ns = ns;
   options.command_type = commandType;
   options.pose_source = source;
   options.odom_to_map = {{10.0, 5.0, M_PI / 2}};
@@ -133,11 +134,11 @@ void commandsAndOdometryRoundTrip(CommandType commandType, PoseSource source) {
 }
 
 TEST(RosLink, TwistCommandsAndOdometry) {
-  commandsAndOdometryRoundTrip(CommandType::kTwist, PoseSource::kOdometry);
+  commandsAndOdometryRoundTrip("/robot3", CommandType::kTwist, PoseSource::kOdometry);
 }
 
 TEST(RosLink, TwistStampedCommandsAndAMapPose) {
-  commandsAndOdometryRoundTrip(CommandType::kTwistStamped, PoseSource::kMapPose);
+  commandsAndOdometryRoundTrip("/robot5", CommandType::kTwistStamped, PoseSource::kMapPose);
 }
 
 TEST(RosLink, DifferentCommandTypesDoNotMatch) {

@@ -17,7 +17,8 @@ add_test(NAME interop.bad_namespace
 add_test(NAME interop.bad_odom_origin
          COMMAND sh -c "${CORCA_EXPECT_EXIT2}" "odometry origin '1,2'"
                  $<TARGET_FILE:corca-ros-interop-check> --ns robot1 --odom-origin 1,2 --domain 143)
-set_tests_properties(interop.bad_namespace interop.bad_odom_origin PROPERTIES LABELS dds)
+set_tests_properties(interop.bad_namespace interop.bad_odom_origin PROPERTIES LABELS dds
+                                                                          ${CORCA_DDS_TEST_ENV})
 
 find_package(CycloneDDS QUIET)
 find_program(CORCA_IDLC idlc)
@@ -54,4 +55,5 @@ set_source_files_properties(${CORCA_CYCLONE_SOURCES} PROPERTIES COMPILE_OPTIONS 
 add_test(NAME interop.cyclone
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cyclone_interop.sh
                  $<TARGET_FILE:corca-cyclone-base> $<TARGET_FILE:corca-ros-interop-check> 142)
-set_tests_properties(interop.cyclone PROPERTIES LABELS dds TIMEOUT 120)
+# The check is a Fast DDS process: see CORCA_DDS_TEST_ENV in tests/CMakeLists.txt.
+set_tests_properties(interop.cyclone PROPERTIES LABELS dds TIMEOUT 120 ${CORCA_DDS_TEST_ENV})

@@ -13,11 +13,16 @@ corca_layer(ros_interop_check TARGET corca-ros-interop-check
 set(CORCA_EXPECT_EXIT2 [=[out=$("$@" 2>&1); code=$?; echo "$out"; test "$code" -eq 2 && test "$(echo "$out" | wc -l)" -eq 1 && echo "$out" | grep -qF "$0"]=])
 add_test(NAME interop.bad_namespace
          COMMAND sh -c "${CORCA_EXPECT_EXIT2}" "namespace 'robot-1'"
-                 $<TARGET_FILE:corca-ros-interop-check> --ns robot-1 --domain 143 --timeout 1)
+                 $<TARGET_FILE:corca-ros-interop-check> --ns robot-1 --domain 143 --wait-s 1)
 add_test(NAME interop.bad_odom_origin
          COMMAND sh -c "${CORCA_EXPECT_EXIT2}" "odometry origin '1,2'"
                  $<TARGET_FILE:corca-ros-interop-check> --ns robot1 --odom-origin 1,2 --domain 143)
-set_tests_properties(interop.bad_namespace interop.bad_odom_origin PROPERTIES LABELS dds
+add_test(NAME interop.bad_frame
+         COMMAND sh -c "${CORCA_EXPECT_EXIT2}" "base frame: frame id '/base_link'"
+                 $<TARGET_FILE:corca-ros-interop-check> --ns robot1 --base-frame /base_link
+                 --domain 143 --wait-s 1)
+set_tests_properties(interop.bad_namespace interop.bad_odom_origin interop.bad_frame
+                     PROPERTIES LABELS dds
                                                                           ${CORCA_DDS_TEST_ENV})
 
 find_package(CycloneDDS QUIET)

@@ -5,7 +5,8 @@
 //
 // Exits 0 when both motions come back within tolerance, 1 when they do not, 2 on bad flags (a
 // namespace, topic, frame or odometry origin that does not parse: one line naming it), 4 when no
-// base answers within --timeout.
+// base answers within --wait-s. Against a real robot it moves the robot: about 0.8 m and a
+// quarter turn and a bit with the defaults.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "common/robot/frames.h"
 #include "common/robot/pose_filter.h"
 #include "common/robot/pose_log.h"
+#include "dds/bus_flags.h"
 #include "dds/participant.h"
 #include "dds/robot_link.h"
 
@@ -66,36 +68,54 @@ struct Check {
 int main(int argc, char** argv) {
   CLI::App app{"Commands a robot base over ROS 2's topics and checks its odometry"};
   corca::dds::RobotInterfaceOptions options;
-  corca::dds::BusOptions bus;
-  bus.name = "corca-ros-interop";
+  corca::dds::ProcessFlags flags;
+  flags.bus.name = "corca-ros-interop";
   std::string origin = "0,0,0";
+  std::string commandType = "twist";
+  std::string poseSource = "odom";
   double speed = 0.4;
   double turn = 0.8;
   double seconds = 2.0;
-  double timeout = 30.0;
   app.add_option("--ns", options.ns, "the robot's ROS 2 namespace")->required();
   app.add_option("--cmd-topic", options.command_topic, "command topic (relative to --ns)");
+  app.add_option("--cmd-type", commandType, "twist or twist_stamped");
+  app.add_option("--pose-source", poseSource, "odom (nav_msgs/Odometry) or map_pose");
+  app.add_option("--pose-topic", options.pose_topic, "pose topic (default odom or amcl_pose)");
+  app.add_option("--base-frame", options.base_frame, "frame id of stamped commands");
   app.add_option("--odom-origin", origin, "the odometry origin in the map: x,y,yaw");
-  app.add_option("--domain", bus.domain, "DDS domain");
   app.add_option("--speed", speed, "m/s of the translation (ahead and left, each half)");
   app.add_option("--turn", turn, "rad/s of the turn");
   app.add_option("--seconds", seconds, "length of each motion");
-  app.add_option("--timeout", timeout, "seconds to wait for the base");
+  // --domain, --transport, --dds-profile, --lease-s, --wait-s (for the base), --log-level.
+  corca::dds::addProcessFlags(app, flags);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  const auto usage = [](const std::string& line) {
+    std::fprintf(stderr, "ros_interop_check: %s\n", line.c_str());
+    return 2;
+  };
   std::string error;
   const auto map = corca::robot::parseFrameMap(origin, error);
-  if (!map) {
-    std::fprintf(stderr, "ros_interop_check: %s\n", error.c_str());
-    return 2;
-  }
+  if (!map) return usage(error);
   options.odom_to_map = *map;
+  const auto type = corca::dds::commandTypeOf(commandType);
+  if (!type) return usage("--cmd-type '" + commandType + "' is not twist or twist_stamped");
+  options.command_type = *type;
+  const auto source = corca::dds::poseSourceOf(poseSource);
+  if (!source) return usage("--pose-source '" + poseSource + "' is not odom or map_pose");
+  options.pose_source = *source;
+  const double timeout = flags.waitSeconds;
+  try {
+    corca::dds::resolveTopics(options);  // bad names and frames before joining DDS
+  } catch (const corca::dds::BadRobotInterface& e) {
+    return usage(e.what());
+  }
 
   try {
-    corca::dds::Participant participant(bus);
+    corca::dds::Participant participant(flags.bus);
     corca::dds::RobotLink link(participant.domainParticipant(), options);
     corca::robot::PoseFilterParams filterParams;
     filterParams.max_speed = 2.0 * speed + 0.5;

@@ -21,6 +21,7 @@ corca_module(membership)
 corca_module(faults PRIVATE random)
 corca_module(realtime PUBLIC geometry protocol)
 corca_module(kinematics PUBLIC geometry map orca PRIVATE random)
+corca_module(robot)
 
 # Every module, for what uses the whole core (the unit tests).
 add_library(corca_core INTERFACE)

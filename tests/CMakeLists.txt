@@ -43,9 +43,13 @@ endif()
 file(GLOB CORCA_DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dds/*_test.cpp)
 if(CORCA_DDS_TESTS)
   add_executable(corca_dds_tests ${CORCA_DDS_TESTS})
-  target_link_libraries(corca_dds_tests PRIVATE corca_idl GTest::gtest_main)
+  # corca_ros_idl, corca_robot, corca_dds: the ROS 2 robot interface (tests/dds/ros_*_test.cpp).
+  target_link_libraries(corca_dds_tests PRIVATE corca_idl corca_ros_idl corca_robot corca_dds
+                                                GTest::gtest_main)
   corca_layer(dds_tests TARGET corca_dds_tests SOURCES tests/dds)
-  gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
+  # The robot link's tests start Fast DDS participants: see CORCA_DDS_TEST_ENV above.
+  gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds
+                                                                      ${CORCA_DDS_TEST_ENV})
 endif()
 
 # DDS integration: the real coordinator, sim host and agent processes over Fast DDS (launch
@@ -88,3 +92,6 @@ add_test(NAME layers.checker_self_test
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)
 set_tests_properties(layers.includes layers.checker_self_test PROPERTIES LABELS layers)
 add_subdirectory(layers)
+
+# Interoperation with another DDS: a robot base on Cyclone DDS against a RobotLink on Fast DDS.
+add_subdirectory(interop)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dds/bus_flags.h"
+#include "dds/robot_link.h"
 
 namespace corca::agent {
 
@@ -26,6 +27,10 @@ struct AgentOptions {
   double speed = 1.0;        // wall clock: run time per wall time
   double clockSkew = 0.01;   // s: bound on the offset between any two robots' clocks
   double poseTimeout = 0.5;  // s of run time without a pose after which the agent is blind
+  // The robots' ROS 2 interface (docs/robot-interface.md): the namespace of agent i is this
+  // pattern with "{id}" replaced by i; the rest of `robot` is the same for every robot.
+  std::string robotNamespace = "robot{id}";
+  dds::RobotInterfaceOptions robot;
 };
 
 // Runs until the sim host says stop (returns 0) or `stop` is set (returns 130). Throws

@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
   app.add_option("--pose-timeout-s", options.poseTimeout,
                  "With --clock wall: run time without a pose after which an agent stops (s)")
       ->check(CLI::Range(0.05, 60.0));
+  app.add_option("--robot-ns", options.robotNamespace,
+                 "With --clock wall: each robot's ROS 2 namespace, {id} standing for the agent "
+                 "(its base listens on rt/<ns>/cmd_vel and reports rt/<ns>/odom)");
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);

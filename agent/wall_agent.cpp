@@ -21,10 +21,15 @@
 #include "common/engine/audience.h"
 #include "common/realtime/cycle_schedule.h"
 #include "common/realtime/neighbour_memory.h"
+#include "common/robot/frames.h"
+#include "common/robot/pose_filter.h"
+#include "common/robot/pose_log.h"
+#include "common/robot/ros_names.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
 #include "dds/ready_roster.h"
+#include "dds/robot_link.h"
 #include "dds/setup_cache.h"
 #include "dds/take.h"
 
@@ -43,6 +48,8 @@ constexpr std::int64_t kStatsCycles = 10;
 // Tokens older than this many cycles count as released (the one-step rule over a network whose
 // delay stays well below a cycle; the handshake of docs/corridor-tokens.md drops that bound).
 constexpr std::int64_t kTokenCycles = 2;
+// m a reported pose may differ from where its predecessor and the speed limit allow: noise.
+constexpr double kPoseSlack = 0.05;
 
 bool finite(const Vec2& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y());
@@ -78,6 +85,15 @@ class WallAgent {
     commands_.assign(block_->size(), Vec2::Zero());
     poseTime_.assign(block_->size(), 0.0);
     blind_.assign(block_->size(), false);
+    headings_.assign(block_->size(), 0.0);
+    const robot::PoseFilterParams hygiene{params.maxSpeed, kPoseSlack,
+                                          options_.poseTimeout / options_.speed, 10};
+    for (std::int32_t id = options_.first; id < options_.first + options_.count; ++id) {
+      dds::RobotInterfaceOptions link = options_.robot;
+      link.ns = robot::robotNamespace(options_.robotNamespace, id);
+      robots_.push_back(std::make_unique<dds::RobotLink>(participant_.domainParticipant(), link));
+      poseFilters_.emplace_back(hygiene);
+    }
 
     idl::Ready ready;
     ready.first_agent(options_.first);
@@ -112,6 +128,7 @@ class WallAgent {
         const auto offset = std::chrono::nanoseconds(tick_->start_ns()) -
                             std::chrono::duration_cast<std::chrono::nanoseconds>(system);
         start_ = Clock::now() + offset;
+        startSystem_ = 1e-9 * static_cast<double>(tick_->start_ns());
         return true;
       }
       if (Clock::now() > deadline)
@@ -181,6 +198,7 @@ class WallAgent {
     for (std::size_t i = 0; i < block_->size(); ++i)
       commands_[i] = blind_[i] ? Vec2::Zero() : limited(decisions[i].velocity, commands_[i]);
     block_->command(commands_);
+    commandBases(now);
     publish(k, false);
   }
 
@@ -233,24 +251,44 @@ class WallAgent {
       if (bundle.first_agent() != options_.first) hearBundle(bundle);
   }
 
-  // Each hosted robot's pose now: the world's newest frame moved on by the command the robot
-  // has held since. No pose for poseTimeout makes the robot blind: it is told to stop.
+  // Each hosted robot's pose now: the newest its base reported that the pose rules accept,
+  // moved on by the command the robot has held since (stamps are the robots' system clock,
+  // converted to run time). No accepted pose for poseTimeout makes the robot blind: it is told
+  // to stop until poses come again.
   void sense(double now) {
+    const double speed = options_.speed;
     for (std::size_t i = 0; i < block_->size(); ++i) {
-      const auto id = static_cast<std::size_t>(options_.first) + i;
-      if (tick_ && tick_->positions().size() >= 2 * (id + 1)) {
-        const Vec2 seen(tick_->positions()[2 * id], tick_->positions()[2 * id + 1]);
-        if (finite(seen) && tick_->time() >= poseTime_[i]) {
-          poseTime_[i] = tick_->time();
-          const double age = std::clamp(now - tick_->time(), 0.0, fleet_.world->params.dt);
-          block_->sense(i, seen + commands_[i] * age);
-        }
+      const std::int32_t id = options_.first + static_cast<std::int32_t>(i);
+      const std::string who = "agent " + std::to_string(id);
+      for (const dds::RobotPose& p : robots_[i]->poll(now / speed)) {
+        robot::StampedPose sample = p.pose;
+        sample.stamp = (sample.stamp - startSystem_) * speed;
+        const robot::PoseOutcome outcome = poseFilters_[i].offer(sample);
+        if (auto warning = robot::poseWarning(who, outcome))
+          spdlog::warn("{}: {}", name(), *warning);
       }
-      const bool blind = now - poseTime_[i] > options_.poseTimeout;
+      if (const auto& pose = poseFilters_[i].pose(); pose && pose->stamp > poseTime_[i]) {
+        poseTime_[i] = pose->stamp;
+        headings_[i] = pose->pose.yaw;
+        const double age = std::clamp(now - pose->stamp, 0.0, fleet_.world->params.dt);
+        block_->sense(i, Vec2(pose->pose.x, pose->pose.y) + commands_[i] * age);
+      }
+      const bool blind = poseFilters_[i].blind(now / speed);
       if (blind && !blind_[i])
-        spdlog::warn("{}: agent {} has had no pose for {:.2f} s: stopping it", name(), id,
+        spdlog::warn("{}: {} has no pose (none for {:.2f} s of run time): stopping it", name(), who,
                      now - poseTime_[i]);
+      if (!blind && blind_[i]) spdlog::info("{}: {} has poses again", name(), who);
       blind_[i] = blind;
+    }
+  }
+
+  // Each base's command, in its own frame (ROS 2's cmd_vel: linear x ahead, y to the left).
+  void commandBases(double now) {
+    const double stamp = startSystem_ + now / options_.speed;
+    for (std::size_t i = 0; i < block_->size(); ++i) {
+      const robot::PlanarVelocity v =
+          robot::mapToBase({commands_[i].x(), commands_[i].y()}, headings_[i]);
+      robots_[i]->publishCommand(v.x, v.y, 0.0, stamp);
     }
   }
 
@@ -341,6 +379,10 @@ class WallAgent {
   std::vector<Vec2> commands_;    // per hosted agent, the velocity its base was last told
   std::vector<double> poseTime_;  // run time of its newest pose
   std::vector<bool> blind_;
+  std::vector<std::unique_ptr<dds::RobotLink>> robots_;  // per hosted agent, its base
+  std::vector<robot::PoseFilter> poseFilters_;
+  std::vector<double> headings_;  // per hosted agent, from its newest pose
+  double startSystem_ = 0.0;      // cycle 0 on the system clock (s since the epoch)
   std::map<std::int32_t, std::map<std::int64_t, CorridorToken>> tokens_;  // by sender, cycle
   std::set<std::int32_t> clockWarned_;
   std::int64_t badStates_ = 0;

@@ -30,6 +30,7 @@ struct SimHostOptions {
   double poseNoise = 0.01;       // m, standard deviation of each published coordinate
   double commandTimeout = 0.5;   // s without a command after which a base stops
   double makespanFactor = 3.0;   // stop at this times the lock-step makespan (0: never)
+  std::string robotNamespace = "robot{id}";  // each robot's ROS 2 namespace ({id}: its agent)
 };
 
 // Prints the result as one JSON line on stdout (like `corca run`); returns 0 when the run was

@@ -22,8 +22,12 @@
 #include "common/config/behaviour.h"
 #include "common/engine/run_monitor.h"
 #include "common/engine/simulation.h"
-#include "common/random/splitmix64.h"
+#include "common/kinematics/base_body.h"
+#include "common/kinematics/closest_approach.h"
+#include "common/kinematics/pose_noise.h"
 #include "common/realtime/loop_stats.h"
+#include "common/robot/ros_names.h"
+#include "dds/base_link.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
@@ -46,13 +50,11 @@ constexpr double kStartLeadSeconds = 1.0;
 // After the stop, how long to wait for the agents' last loop statistics.
 constexpr double kFinalStatsSeconds = 1.0;
 
-// One robot's base as the world integrates it.
+// One robot's base as the world plays it: the true body, and when its agent last spoke.
 struct Body {
-  Vec2 position = Vec2::Zero();
-  Vec2 velocity = Vec2::Zero();   // what the base does
-  Vec2 commanded = Vec2::Zero();  // what it was last told, once the actuation delay has passed
-  double commandTime = 0.0;       // run time of the last command
-  std::deque<std::pair<double, Vec2>> pending;  // commands not yet in effect, by when they are
+  BaseBody base;
+  double lastCommand = 0.0;  // run time of the last command's arrival
+  bool stopped = false;      // by the watchdog, until the next command
 };
 
 class WallWorld {
@@ -77,10 +79,23 @@ class WallWorld {
     std::vector<Vec2> goals;
     for (const AgentTask& t : fleet_.tasks) goals.push_back(t.goal);
     monitor_.emplace(fleet_.world->grid, params, goals);
-    bodies_.resize(agents_);
-    for (std::size_t i = 0; i < agents_; ++i) bodies_[i].position = fleet_.tasks[i].start;
+    BaseLimits limits;
+    limits.maxSpeed = params.maxSpeed;
+    limits.maxAccel = options_.maxAcceleration;
+    for (std::size_t i = 0; i < agents_; ++i) {
+      bodies_.push_back(Body{BaseBody(BaseKind::kHolonomic, limits, options_.actuationDelay,
+                                      Pose2{fleet_.tasks[i].start, 0.0}),
+                             0.0, false});
+      previous_.push_back(fleet_.tasks[i].start);
+      dds::RobotInterfaceOptions link;
+      link.ns = robot::robotNamespace(options_.robotNamespace, static_cast<std::int32_t>(i));
+      bases_.push_back(std::make_unique<dds::BaseLink>(participant_.domainParticipant(), link));
+    }
     tokens_.assign(agents_, std::nullopt);
     states_.assign(agents_, AgentState{});
+    noise_.positionSigma = options_.poseNoise;
+    noise_.headingSigma = options_.poseNoise;
+    noise_.seed = params.seed;
     if (options_.makespanFactor > 0.0) capSeconds_ = options_.makespanFactor * lockstepMakespan();
 
     idl::Ready ready;
@@ -182,9 +197,25 @@ class WallWorld {
     return finish(cycle, reason);
   }
 
-  // Commands in the agents' bundles: each takes effect the actuation delay after it arrived.
+  // Each robot's commands from its ROS 2 interface: each takes effect the actuation delay
+  // after it arrived. The agents' bundles carry what the referee reads besides the bodies:
+  // their tokens (corridor conflicts), their modes and waypoints (the record), their loops.
   void takeCommands() {
     const double now = runNow();
+    for (std::size_t i = 0; i < agents_; ++i) {
+      for (const dds::BaseCommand& c : bases_[i]->poll(now)) {
+        if (!std::isfinite(c.vx) || !std::isfinite(c.vy)) {
+          if (badCommands_++ == 0)
+            spdlog::warn("ignoring a command to agent {} that is not finite", i);
+          continue;
+        }
+        Body& b = bodies_[i];
+        const double at = std::max(now, b.lastCommand);
+        b.base.command(at, corca::BaseCommand{c.vx, c.vy, c.omega});
+        b.lastCommand = at;
+        b.stopped = false;
+      }
+    }
     for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
       if (auto stats = dds::loopStatsOf(bundle)) loopStats_[bundle.first_agent()] = *stats;
       for (const idl::AgentState& raw : bundle.states()) {
@@ -196,13 +227,7 @@ class WallWorld {
           continue;
         }
         auto& last = states_[static_cast<std::size_t>(s.id)];
-        if (s.step < last.step) continue;  // reordered: an older cycle's command
-        last = s;
-        Vec2 v = s.velocity;
-        const double speed = v.norm();
-        if (speed > fleet_.world->params.maxSpeed) v *= fleet_.world->params.maxSpeed / speed;
-        bodies_[static_cast<std::size_t>(s.id)].pending.emplace_back(now + options_.actuationDelay,
-                                                                     v);
+        if (s.step >= last.step) last = s;  // for the record: its mode and waypoint
       }
       // A bundle carries every token its agents hold: those it does not carry were released.
       auto& newest = newestBundle_[bundle.first_agent()];
@@ -217,43 +242,58 @@ class WallWorld {
     }
   }
 
-  // One integration step of every body to run time t, then the closest pair.
+  // Every body to run time t, then the referee's look between the step's ends: the closest
+  // two centres, and pairs that came within the true diameter (closest approach, so a contact
+  // between two integration steps is seen).
   void integrate(double t, double h) {
-    const double most = options_.maxAcceleration * h;
     for (Body& b : bodies_) {
-      while (!b.pending.empty() && b.pending.front().first <= t) {
-        b.commanded = b.pending.front().second;
-        b.commandTime = b.pending.front().first;
-        b.pending.pop_front();
-      }
       // A base stops when its agent has gone quiet (a watchdog on the command stream).
-      const Vec2 goal = t - b.commandTime > options_.commandTimeout ? Vec2::Zero() : b.commanded;
-      const Vec2 change = goal - b.velocity;
-      const double size = change.norm();
-      b.velocity = size > most ? b.velocity + change * (most / size) : goal;
-      b.position += b.velocity * h;
+      if (!b.stopped && t - b.lastCommand > options_.commandTimeout) {
+        b.base.command(std::max(t - h, b.lastCommand), corca::BaseCommand{});
+        b.stopped = true;
+      }
+      b.base.advanceTo(t, h);
     }
-    for (std::size_t i = 0; i < agents_; ++i)
-      for (std::size_t j = i + 1; j < agents_; ++j)
-        minSeparation_ =
-            std::min(minSeparation_, (bodies_[i].position - bodies_[j].position).norm());
+    const double diameter = 2.0 * fleet_.world->params.radius;
+    const double near = diameter + 2.0 * fleet_.world->params.maxSpeed * h + 1.0;
+    std::vector<std::uint64_t> touching;
+    for (std::size_t i = 0; i < agents_; ++i) {
+      const Vec2& a1 = bodies_[i].base.pose().position;
+      for (std::size_t j = i + 1; j < agents_; ++j) {
+        const Vec2& b1 = bodies_[j].base.pose().position;
+        if (std::abs(a1.x() - b1.x()) > near || std::abs(a1.y() - b1.y()) > near) continue;
+        const Approach a = closestApproach(previous_[i], a1, previous_[j], b1, h);
+        minSeparation_ = std::min(minSeparation_, a.distance);
+        if (a.distance < diameter) touching.push_back((std::uint64_t{i} << 32) | j);
+      }
+    }
+    // A contact episode begins when a pair touches that did not at the previous step.
+    for (std::uint64_t pair : touching)
+      if (!std::binary_search(touchingBefore_.begin(), touchingBefore_.end(), pair)) ++contacts_;
+    touchingBefore_ = std::move(touching);
+    for (std::size_t i = 0; i < agents_; ++i) previous_[i] = bodies_[i].base.pose().position;
   }
 
   // The poses every agent reads its own from (with noise that does not accumulate), the run's
   // start, and where each process listens.
   void publishFrame(double t) {
+    const double stamp = 1e-9 * static_cast<double>(startNs_) + t / options_.speed;
+    for (std::size_t i = 0; i < agents_; ++i) {
+      const BaseBody& b = bodies_[i].base;
+      const Pose2 seen =
+          publishedPose(noise_, static_cast<std::uint32_t>(i), poseFrames_, b.pose());
+      bases_[i]->publishPose(robot::Pose2{seen.position.x(), seen.position.y(), seen.heading},
+                             b.velocity().vx, b.velocity().vy, b.velocity().omega, stamp);
+    }
+    ++poseFrames_;
+    // The tick says when cycle 0 is and where each process listens; once a second is enough.
+    if (t > 0.0 && t < nextTick_) return;
+    nextTick_ = t + 1.0;
     idl::Tick tick;
     tick.step(frames_++);
     tick.stop(false);
     tick.start_ns(startNs_);
     tick.time(t);
-    std::vector<float>& positions = tick.positions();
-    positions.reserve(2 * agents_);
-    for (std::size_t i = 0; i < agents_; ++i) {
-      const Vec2 noisy = bodies_[i].position + noise();
-      positions.push_back(static_cast<float>(noisy.x()));
-      positions.push_back(static_cast<float>(noisy.y()));
-    }
     for (const membership::HostedBlock& p : blocks_) {
       tick.process_first().push_back(p.first);
       tick.process_count().push_back(p.count);
@@ -263,20 +303,11 @@ class WallWorld {
     tickWriter_->write(&tick);
   }
 
-  // Gaussian pose noise (Box-Muller on the seeded generator): the same seed, the same noise.
-  Vec2 noise() {
-    if (options_.poseNoise <= 0.0) return Vec2::Zero();
-    const double u1 = std::max(random_.unit(), 1e-300);
-    const double u2 = random_.unit();
-    const double r = options_.poseNoise * std::sqrt(-2.0 * std::log(u1));
-    return Vec2(r * std::cos(2.0 * M_PI * u2), r * std::sin(2.0 * M_PI * u2));
-  }
-
   void observe(std::int64_t cycle) {
     std::vector<Vec2> positions(agents_), velocities(agents_);
     for (std::size_t i = 0; i < agents_; ++i) {
-      positions[i] = bodies_[i].position;
-      velocities[i] = bodies_[i].velocity;
+      positions[i] = bodies_[i].base.pose().position;
+      velocities[i] = bodies_[i].base.worldVelocity();
     }
     monitor_->observe(cycle, positions, velocities);
     std::map<std::int32_t, int> inside;  // corridor -> direction bits
@@ -346,6 +377,7 @@ class WallWorld {
     rt.set_min_separation(agents_ > 1 ? minSeparation_ : 0.0);
     rt.set_world_hz(static_cast<std::int32_t>(options_.worldHz));
     rt.set_makespan_cap_s(capSeconds_);
+    rt.set_contacts(contacts_);
     const std::string line = io::toJson(result);
     std::cout << line << "\n" << std::flush;
     if (!options_.resultPath.empty()) io::writeTextFile(options_.resultPath, line + "\n");
@@ -369,17 +401,23 @@ class WallWorld {
   std::vector<membership::HostedBlock> blocks_;
   std::optional<RunMonitor> monitor_;
   std::vector<Body> bodies_;
+  std::vector<std::unique_ptr<dds::BaseLink>> bases_;  // per robot, its ROS 2 interface
   std::vector<AgentState> states_;                     // newest from each agent
   std::vector<std::optional<CorridorToken>> tokens_;   // and its token
   std::map<std::int32_t, LoopStats> loopStats_;        // newest per process
   std::map<std::int32_t, std::int64_t> newestBundle_;  // cycle of each process's newest bundle
   std::optional<io::RecordWriter> record_;
   io::FrameEncoder encoder_;
-  SplitMix64 random_{0x5eed};
+  PoseNoise noise_;
+  std::vector<Vec2> previous_;                 // every centre at the previous integration step
+  std::vector<std::uint64_t> touchingBefore_;  // pairs (i << 32 | j) in contact then, sorted
+  std::int32_t contacts_ = 0;
   Clock::time_point processStart_ = Clock::now();
   Clock::time_point start_;
   std::int64_t startNs_ = 0;
-  std::int64_t frames_ = 0;
+  std::int64_t frames_ = 0;       // ticks
+  std::uint64_t poseFrames_ = 0;  // pose broadcasts
+  double nextTick_ = 0.0;
   double startupSeconds_ = 0.0;
   double capSeconds_ = 0.0;
   double minSeparation_ = 1e9;

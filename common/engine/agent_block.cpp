@@ -106,6 +106,11 @@ void AgentBlock::command(const std::vector<Vec2>& velocities) {
   velocities_ = velocities;
 }
 
+void AgentBlock::limitVelocities(std::size_t local, std::vector<HalfPlane> trackable) {
+  if (trackable_.size() < agents_.size()) trackable_.resize(agents_.size());
+  trackable_.at(local) = std::move(trackable);
+}
+
 void AgentBlock::sense(std::size_t local, const Vec2& position) {
   positions_.at(local) = position;
 }
@@ -115,8 +120,12 @@ void AgentBlock::decide(std::int64_t step, LocalBus& bus) {
     bus.deliver(positions_[i], agents_[i].id(), inbox_.states);
     inbox_.claims = agents_[i].corridorToHear() >= 0 ? &bus : nullptr;
     bus.deliverFallback(agents_[i].id(), positions_[i], inbox_.fallback);
-    decisions_[i] =
-        agents_[i].decide(*world_, step, SelfState{positions_[i], velocities_[i]}, inbox_);
+    decisions_[i] = agents_[i].decide(
+        *world_, step,
+        SelfState{positions_[i], velocities_[i],
+                  i < trackable_.size() ? std::span<const HalfPlane>(trackable_[i])
+                                        : std::span<const HalfPlane>()},
+        inbox_);
     if (agents_[i].fallbackSolvePending()) {
       const auto id = static_cast<std::size_t>(agents_[i].id());
       if (observer_) observer_->solveStarted(id);

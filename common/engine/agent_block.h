@@ -52,6 +52,9 @@ class AgentBlock {
   void sense(std::size_t local, const Vec2& position);
   void decide(std::int64_t step, LocalBus& bus);
   void command(const std::vector<Vec2>& velocities);
+  // The velocities agent `local`'s base can follow in its next decision (hard half-planes for
+  // its ORCA); none for a holonomic base.
+  void limitVelocities(std::size_t local, std::vector<HalfPlane> trackable);
 
   // A restarted process takes its agents back where the rest of the fleet last saw them
   // (`fleetPositions`, indexed by agent id), standing still, each on its route leg nearest to
@@ -89,6 +92,7 @@ class AgentBlock {
   std::vector<Vec2> positions_;
   std::vector<Vec2> velocities_;
   std::vector<Decision> decisions_;
+  std::vector<std::vector<HalfPlane>> trackable_;  // per agent; empty: holonomic
   Inbox inbox_;
   SolveObserver* observer_ = nullptr;
   std::set<std::pair<std::int32_t, std::int64_t>> timedOutGroups_;

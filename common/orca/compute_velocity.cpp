@@ -8,7 +8,8 @@ Vec2 computeOrcaVelocity(const MovingDisc& self, const Vec2& preferred,
                          const std::vector<MovingDisc>& neighbours, const ObstacleIndex& obstacles,
                          const Grid& grid, const Params& params, OrcaScratch& scratch,
                          const std::vector<ObstacleSegment>& extraWalls,
-                         std::span<const double> combinedRadii) {
+                         std::span<const double> combinedRadii,
+                         std::span<const HalfPlane> velocityLimits) {
   const double radius = params.velocityRadius();
   const double rangeSq = params.obstacleRange * params.obstacleRange;
 
@@ -26,6 +27,7 @@ Vec2 computeOrcaVelocity(const MovingDisc& self, const Vec2& preferred,
   for (const auto& [d, id] : scratch.segments) {
     addObstacleLine(self, radius, params.wallHorizon(), obstacles.segments()[id], scratch.lines);
   }
+  scratch.lines.insert(scratch.lines.end(), velocityLimits.begin(), velocityLimits.end());
   const std::size_t obstacleLines = scratch.lines.size();
   // Extra walls (a corridor mouth a waiting agent must not cross) are soft: when the program is
   // infeasible they give way together with the agent lines. Kept hard, a crowd pressing a waiting

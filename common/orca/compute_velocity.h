@@ -23,10 +23,13 @@ struct OrcaScratch {
 // `extraWalls` are temporary walls of this agent alone (a corridor mouth it must not enter),
 // relaxed with the agent lines when the program is infeasible. `combinedRadii`, when not empty,
 // gives the distance to keep from each neighbour instead of twice params.velocityRadius().
+// `velocityLimits`, when not empty, are hard half-planes on the velocity itself, kept like the
+// walls' (the velocities a base that is not holonomic can track, common/kinematics).
 Vec2 computeOrcaVelocity(const MovingDisc& self, const Vec2& preferred,
                          const std::vector<MovingDisc>& neighbours, const ObstacleIndex& obstacles,
                          const Grid& grid, const Params& params, OrcaScratch& scratch,
                          const std::vector<ObstacleSegment>& extraWalls = {},
-                         std::span<const double> combinedRadii = {});
+                         std::span<const double> combinedRadii = {},
+                         std::span<const HalfPlane> velocityLimits = {});
 
 }  // namespace corca

@@ -125,7 +125,7 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
   }
   d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
                                    selected_.discs, world.obstacles, world.grid, orca,
-                                   orca_.scratch, orca_.walls, combinedRadii);
+                                   orca_.scratch, orca_.walls, combinedRadii, self.trackable);
   return true;
 }
 
@@ -194,7 +194,7 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
   }
   d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
                                    selected_.discs, world.obstacles, world.grid, world.params,
-                                   orca_.scratch, orca_.walls, combinedRadii);
+                                   orca_.scratch, orca_.walls, combinedRadii, self.trackable);
   return d;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "common/config/behaviour.h"
@@ -26,6 +27,9 @@ namespace corca {
 struct SelfState {
   Vec2 position = Vec2::Zero();
   Vec2 velocity = Vec2::Zero();
+  // The velocities its base can follow this step, as hard half-planes for ORCA; empty for a
+  // holonomic base (lock-step). A differential base's set (common/kinematics, docs/realtime.md).
+  std::span<const HalfPlane> trackable;
 };
 
 // What the agent hears this step.

@@ -89,4 +89,12 @@ std::optional<std::string> frameIdError(std::string_view frame) {
   return std::nullopt;
 }
 
+std::string robotNamespace(std::string_view pattern, std::int32_t id) {
+  std::string ns(pattern);
+  const std::string value = std::to_string(id);
+  for (auto at = ns.find("{id}"); at != std::string::npos; at = ns.find("{id}", at + value.size()))
+    ns.replace(at, 4, value);
+  return ns;
+}
+
 }  // namespace corca::robot

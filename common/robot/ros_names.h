@@ -3,6 +3,7 @@
 // DDS topic name ROS 2 derives from them ("rt/" + the absolute name), and frame ids.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -37,5 +38,9 @@ std::string ddsTopicName(std::string_view absolute);
 // for the characters of a name: letters, digits, '_' and single '/'; a token may start with a
 // digit), or nullopt.
 std::optional<std::string> frameIdError(std::string_view frame);
+
+// A fleet's namespace pattern for one robot: every "{id}" replaced by its agent id
+// ("robot{id}" -> "robot7"). The result is checked like any namespace where it is used.
+std::string robotNamespace(std::string_view pattern, std::int32_t id);
 
 }  // namespace corca::robot

@@ -46,6 +46,7 @@ proto::RunResult makeResult(const RunIdentity& identity, const Params& params,
                             : static_cast<double>(monitor.stepsObserved()) * params.dt);
   r.set_collisions_agent(static_cast<std::int32_t>(monitor.agentCollisions()));
   r.set_collisions_obstacle(static_cast<std::int32_t>(monitor.obstacleCollisions()));
+  r.set_corridor_conflicts(static_cast<std::int32_t>(monitor.corridorConflicts()));
   return r;
 }
 

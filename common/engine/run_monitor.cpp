@@ -107,6 +107,22 @@ std::vector<int> RunMonitor::agentsInContact() const {
   return agents;
 }
 
+void RunMonitor::observeTokens(const std::vector<CorridorToken>& tokens) {
+  scratchInside_.clear();
+  for (const CorridorToken& t : tokens)
+    if (t.status == TokenStatus::kEntered)
+      scratchInside_.emplace_back(t.corridor, 1 << (t.direction & 1));
+  std::sort(scratchInside_.begin(), scratchInside_.end());
+  for (std::size_t i = 0; i < scratchInside_.size();) {
+    int bits = 0;
+    std::size_t j = i;
+    for (; j < scratchInside_.size() && scratchInside_[j].first == scratchInside_[i].first; ++j)
+      bits |= scratchInside_[j].second;
+    if (bits == 3) ++corridorConflicts_;
+    i = j;
+  }
+}
+
 void RunMonitor::observe(std::int64_t step, const std::vector<Vec2>& positions,
                          const std::vector<Vec2>& velocities) {
   lastStep_ = step;

@@ -7,12 +7,14 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/config/params.h"
 #include "common/geometry/vec2.h"
 #include "common/map/grid.h"
 #include "common/orca/neighbour_grid.h"
+#include "common/protocol/corridor_token.h"
 
 namespace corca {
 
@@ -33,6 +35,13 @@ class RunMonitor {
   // Positions and velocities after step `step` (1-based: the state after `step` moves).
   void observe(std::int64_t step, const std::vector<Vec2>& positions,
                const std::vector<Vec2>& velocities);
+
+  // The corridor tokens the agents published with the decisions of the step just observed: a
+  // corridor with agents inside in both directions is a breach of the token protocol's guarantee
+  // (docs/corridor-tokens.md), counted once per corridor and step, from the first step on.
+  void observeTokens(const std::vector<CorridorToken>& tokens);
+  // Corridor-steps with both directions inside (RunResult.corridor_conflicts; must be 0).
+  std::int64_t corridorConflicts() const { return corridorConflicts_; }
 
   StopReason stopReason() const { return stop_; }
   bool finished() const { return stop_ != StopReason::kRunning; }
@@ -64,6 +73,8 @@ class RunMonitor {
   double speedWindowSum_ = 0.0;
   std::int64_t agentCollisions_ = 0;
   std::int64_t obstacleCollisions_ = 0;
+  std::int64_t corridorConflicts_ = 0;
+  std::vector<std::pair<std::int32_t, int>> scratchInside_;  // (corridor, direction bit)
   std::int64_t lastStep_ = 0;
   StopReason stop_ = StopReason::kRunning;
 };

@@ -1,6 +1,7 @@
 #include "common/plan/fleet_plan.h"
 
 #include <algorithm>
+#include <map>
 
 #include "common/config/behaviour.h"
 #include "common/map/input_error.h"
@@ -55,6 +56,74 @@ std::vector<Vec2> waypointsAlong(const StaticWorld& world, const std::vector<Cel
   return waypoints;
 }
 
+// The direction of the traversal `path` starts inside a corridor with; -1: it starts outside.
+int startDirection(const CorridorMap& corridors, const std::vector<Cell>& path) {
+  // A path of one cell goes nowhere: parked from the start, it holds nothing (corridor_tracker.h).
+  if (path.size() < 2 || corridors.corridorAt(path.front()) < 0) return -1;
+  return corridorTraversals(corridors, path).front().direction;
+}
+
+// The planner's path `raw`, its way out of the corridor it starts in kept as planned, its loops
+// cut before and after that; the cells before it left stay in the order of the plan.
+std::vector<Cell> keepingTheWayOut(const CorridorMap& corridors, const std::vector<Cell>& raw) {
+  const int start = corridors.corridorAt(raw.front());
+  std::size_t out = 0;
+  while (out < raw.size() && corridors.corridorAt(raw[out]) == start) ++out;
+  if (out == raw.size()) return withoutRevisits(raw);
+  std::vector<Cell> path = withoutRevisits({raw.begin(), raw.begin() + out});
+  const std::vector<Cell> rest = withoutRevisits({raw.begin() + out, raw.end()});
+  path.insert(path.end(), rest.begin(), rest.end());
+  return path;
+}
+
+// The paths agents follow: the planner's without their loops (a continuous agent keeps no
+// schedule), except where two agents start inside one corridor in opposite directions. Cut, the
+// loop by which the planner took one of them out of the corridor and back, to let the other
+// through, would leave both facing each other inside from the start, and with both holding the
+// corridor (they start inside) the agents queued at both ends would wait for them for good.
+// Returns, per agent, whether it starts behind an agent of the other direction (fleet_plan.h).
+std::vector<bool> followedPaths(const CorridorMap& corridors,
+                                std::vector<std::vector<Cell>>& paths) {
+  std::vector<std::vector<Cell>> raw = paths;
+  std::vector<int> direction(paths.size(), -1);
+  // Per corridor, the agents that start inside it.
+  std::map<int, std::vector<std::size_t>> startsIn;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    paths[i] = withoutRevisits(raw[i]);
+    direction[i] = startDirection(corridors, paths[i]);
+    if (direction[i] >= 0) startsIn[corridors.corridorAt(paths[i].front())].push_back(i);
+  }
+  std::vector<bool> behind(paths.size(), false);
+  for (const auto& [corridor, agents] : startsIn) {
+    const auto bothWays = [&] {
+      int seen = 0;
+      for (const std::size_t i : agents) seen |= 1 << direction[i];
+      return seen == 3;
+    };
+    if (!bothWays()) continue;
+    for (const std::size_t i : agents) {
+      std::vector<Cell> planned = keepingTheWayOut(corridors, raw[i]);
+      const int d = startDirection(corridors, planned);
+      if (d == direction[i]) continue;
+      paths[i] = std::move(planned);
+      direction[i] = d;
+    }
+    if (!bothWays()) continue;
+    // Still both: the direction of the agent that leaves first in the plan holds the corridor.
+    std::size_t first = agents.front();
+    int firstLeaves = -1;
+    for (const std::size_t i : agents) {
+      const int leaves = corridorTraversals(corridors, paths[i]).front().lastPathIndex;
+      if (firstLeaves < 0 || leaves < firstLeaves) {
+        first = i;
+        firstLeaves = leaves;
+      }
+    }
+    for (const std::size_t i : agents) behind[i] = direction[i] != direction[first];
+  }
+  return behind;
+}
+
 }  // namespace
 
 FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tasks,
@@ -81,13 +150,18 @@ FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tas
     }
   }
   // The summary above reports the planner's own paths; agents follow them without loops.
-  for (std::vector<Cell>& path : guidance.paths) path = withoutRevisits(path);
+  std::vector<bool> behind(tasks.size(), false);
+  if (behaviour.dependencies)
+    behind = followedPaths(world.corridors, guidance.paths);
+  else
+    for (std::vector<Cell>& path : guidance.paths) path = withoutRevisits(path);
   DependencyGroups groups;
   if (behaviour.dependencies) groups = buildDependencyGroups(world.corridors, guidance.paths);
   plan.agents.reserve(tasks.size());
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     AgentPlan agent;
     if (behaviour.dependencies) agent.traversals = groups.traversalsByAgent[i];
+    agent.startsBehind = behind[i];
     agent.waypoints = waypointsAlong(world, guidance.paths[i], tasks[i], agent.traversals);
     agent.guidance = std::move(guidance.paths[i]);
     plan.agents.push_back(std::move(agent));

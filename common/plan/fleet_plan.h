@@ -30,6 +30,11 @@ struct FleetPlan {
   std::vector<std::array<std::vector<int>, 2>> dependencyGroups;
 };
 
+// Agents whose paths start inside one corridor in opposite directions would both hold it from the
+// start (docs/corridor-tokens.md, "Starting inside"). Where the planner backs one of them out of
+// it first, that way out is kept, though it is a loop of its path; where opposite directions
+// still start inside, the direction of the agent that leaves first in the plan holds it and the
+// others are marked startsBehind.
 // Throws InputError naming the agent when a goal cannot be reached.
 FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tasks,
                      const GuidanceOptions& options = GuidanceOptions{});

@@ -28,10 +28,13 @@ CorridorTracker::Leg CorridorTracker::Leg::added(Kind kind, Traversal t, Cell en
 CorridorTracker::CorridorTracker(std::int32_t agent, const AgentPlan& plan)
     : agent_(agent), guidance_(plan.guidance) {
   for (const Traversal& t : plan.traversals) legs_.push_back(Leg::planned(t, plan.guidance));
-  // Agents that start inside a corridor hold it from the start, ahead of every claim.
+  // Agents that start inside a corridor hold it from the start, ahead of every claim; one that
+  // starts behind an agent of the other direction (fleet_plan.h) claims it, dated -1 as well, and
+  // stays put until granted.
   if (!legs_.empty() && !legs_.front().traversal.entersFromOutside) {
-    phase_ = Phase::kInside;
+    phase_ = plan.startsBehind ? Phase::kClaiming : Phase::kInside;
     claimStep_ = -1;
+    startsBehind_ = plan.startsBehind;
   }
 }
 
@@ -53,6 +56,7 @@ void CorridorTracker::resumeAt(const StaticWorld& world, const Vec2& position) {
     ++next_;
   phase_ = Phase::kIdle;
   granted_ = false;
+  startsBehind_ = false;
   claimStep_ = 0;
   if (next_ < legs_.size() &&
       world.corridors.corridorAt(world.grid.cellAt(position)) == legs_[next_].traversal.corridor) {
@@ -267,11 +271,18 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
         claimStep_ = step + stepsToArrive(world, position);
         // Nobody has seen the claim yet: keep going; the verdict comes with next step's tokens.
         return Outcome{token(TokenStatus::kClaim), false, {}, {}};
-      case Phase::kClaiming:
-        // Clearing out starts inside and still waits for its grant.
-        if (inside && leg.kind != Kind::kClearing) {
+      case Phase::kClaiming: {
+        // Clearing out, and starting behind, start inside and still wait for the grant.
+        const bool claimsFromInside = leg.kind == Kind::kClearing || startsBehind_;
+        if (inside && !claimsFromInside) {
           phase_ = Phase::kInside;
           continue;
+        }
+        // Starting behind, the first verdict needs the holder's first token, which comes with
+        // next step's tokens: until then the agent waits.
+        if (startsBehind_ && !startVerdictDue_) {
+          startVerdictDue_ = true;
+          return Outcome{token(TokenStatus::kClaim), true, {}, {}};
         }
         if (!granted_) {
           const std::int64_t batchLimit = world.params.corridorBatchLimitSteps();
@@ -296,6 +307,12 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
           phase_ = Phase::kInside;
           continue;
         }
+        if (startsBehind_) {
+          if (!granted_) return Outcome{token(TokenStatus::kClaim), true, {}, {}};
+          startsBehind_ = false;
+          phase_ = Phase::kInside;
+          continue;
+        }
         // A grant is kept until the agent is through, as long as it gets nearer: the others of
         // its direction hold back for it. One that cannot get to the corridor, pressed back by
         // the crowd that gathered at the mouth after its grant, gives the grant up and claims
@@ -314,6 +331,7 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
           claimStep_ = step + stepsToArrive(world, position);
         }
         return Outcome{token(TokenStatus::kClaim), true, mouth(world.grid), {}};
+      }
       case Phase::kInside:
         if (inside) {
           std::optional<Vec2> out;

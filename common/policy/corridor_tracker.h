@@ -163,6 +163,10 @@ class CorridorTracker {
   Phase phase_ = Phase::kIdle;
   std::int64_t claimStep_ = 0;
   bool granted_ = false;
+  // Starts inside its first corridor behind an agent of the other direction (fleet_plan.h): it
+  // claims that traversal like a clearing one, from inside, until granted.
+  bool startsBehind_ = false;
+  bool startVerdictDue_ = false;  // its first claim is out: the next tokens bring the verdict
   // A granted agent that has not got kGrantProgress m nearer the corridor for
   // kGrantPatienceSteps gives the grant up. Half a metre is more than the shuffle of an agent
   // pressed in a crowd, which must not count as progress; 100 steps are ten times what a cell

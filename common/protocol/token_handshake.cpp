@@ -41,6 +41,9 @@ void CorridorHandshake::startInside(std::int8_t direction) {
 }
 
 void CorridorHandshake::claim(std::int8_t direction, std::int64_t date) {
+  if (status_ == HandshakeStatus::kDone)
+    throw std::logic_error("CorridorHandshake::claim after leave (agent " + std::to_string(self_) +
+                           ", corridor " + std::to_string(corridor_) + ")");
   if (status_ == HandshakeStatus::kGranted || status_ == HandshakeStatus::kInside)
     throw std::logic_error("CorridorHandshake::claim while granted or inside (agent " +
                            std::to_string(self_) + ", corridor " + std::to_string(corridor_) + ")");
@@ -86,7 +89,14 @@ void CorridorHandshake::entered() {
 }
 
 void CorridorHandshake::release() {
-  status_ = HandshakeStatus::kIdle;
+  if (status_ != HandshakeStatus::kDone) status_ = HandshakeStatus::kIdle;
+}
+
+void CorridorHandshake::leave() {
+  if (status_ == HandshakeStatus::kGranted || status_ == HandshakeStatus::kInside)
+    throw std::logic_error("CorridorHandshake::leave while granted or inside (agent " +
+                           std::to_string(self_) + ", corridor " + std::to_string(corridor_) + ")");
+  status_ = HandshakeStatus::kDone;
 }
 
 void CorridorHandshake::receive(const HandshakeToken& token) {
@@ -94,6 +104,10 @@ void CorridorHandshake::receive(const HandshakeToken& token) {
   Member* m = find(token.agent);
   if (!m || m->lost) return;
   if (m->newest && m->newest->version >= token.version) return;  // a duplicate or a stale copy
+  if (token.status == HandshakeStatus::kDone) {
+    memberLost(token.agent);
+    return;
+  }
   m->newest = token;
   // Seqs only grow with versions, so a newer token with another seq, or idle, releases the claim
   // promised to.
@@ -129,6 +143,7 @@ HandshakeToken CorridorHandshake::publish() {
   t.status = status_;
   t.direction = direction_;
   t.date = date_;
+  if (status_ == HandshakeStatus::kDone) return t;  // acknowledges nothing: nobody asks it
   for (Member& m : members_) {
     if (m.lost) continue;
     if (wouldAck(m)) {

@@ -30,6 +30,9 @@ enum class HandshakeStatus : std::uint8_t {
   kClaim = 1,    // wants to enter in `direction`, not granted yet
   kGranted = 2,  // may enter, and is on its way in
   kInside = 3,   // inside the corridor
+  // Left the group: will never enter this corridor again (every traversal of its plan through it
+  // is behind it), so it acknowledges nothing and nobody waits for its acknowledgement. Final.
+  kDone = 4,
 };
 
 struct HandshakeAck {
@@ -85,10 +88,15 @@ class CorridorHandshake {
   // Left the corridor, gave up a grant before entering, or drops a claim; also parked inside at
   // its goal (a parked agent moves in no direction). Releases the current claim.
   void release();
+  // Done with the corridor for good (kDone): releases, and goes on publishing only that, so that
+  // every member learns it, however many tokens are lost. Only when the agent will never enter
+  // it again: a member that leaves the group and enters anyway breaks the guarantee. Throws
+  // std::logic_error while granted or inside.
+  void leave();
 
   // A token from another member: kept when newer than what is known of its sender. Tokens of
   // other corridors, of agents outside the group, of lost members and the member's own are
-  // ignored.
+  // ignored. A kDone token takes its sender out of the group, like a loss verdict.
   void receive(const HandshakeToken& token);
   // The run's loss verdict on `agent` (its lease ran out: the process is gone and its robot
   // stopped): its acknowledgement is no longer needed, its claim no longer holds anyone back.
@@ -118,7 +126,7 @@ class CorridorHandshake {
  private:
   struct Member {
     std::int32_t agent = 0;
-    bool lost = false;
+    bool lost = false;  // by the run's verdict, or it left the group (kDone)
     std::optional<HandshakeToken> newest;
     // The promise given to this member's claim (its seq, direction and date); seq 0: none.
     std::int64_t promisedSeq = 0;

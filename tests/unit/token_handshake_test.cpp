@@ -113,6 +113,22 @@ TEST(TokenHandshake, ALostMemberHoldsNobodyBackAndIsNotHeardAgain) {
   EXPECT_TRUE(a.tryEnter());
 }
 
+TEST(TokenHandshake, AMemberThatLeftTheGroupIsNoLongerWaitedFor) {
+  CorridorHandshake a(0, 3, {0, 1, 2});
+  CorridorHandshake b(1, 3, {0, 1, 2});
+  CorridorHandshake c(2, 3, {0, 1, 2});
+  c.leave();
+  EXPECT_THROW(c.claim(0, 1), std::logic_error);
+  a.claim(0, 5);
+  const HandshakeToken done = c.publish();
+  EXPECT_EQ(done.status, HandshakeStatus::kDone);
+  EXPECT_TRUE(done.acks.empty());
+  for (int k = 0; k < 2; ++k) exchange({&a, &b});
+  EXPECT_FALSE(a.tryEnter());  // c has not been heard
+  a.receive(done);
+  EXPECT_TRUE(a.tryEnter());
+}
+
 TEST(TokenHandshake, AHolderFromTheStartNeverAcknowledgesTheOtherWayUntilItLeaves) {
   CorridorHandshake a(0, 3, {0, 1});
   CorridorHandshake b(1, 3, {0, 1});
@@ -194,6 +210,7 @@ Outcome runSchedule(std::uint64_t seed) {
   const double duplicate = chance(0.5) ? 0.3 : 0.0;
   const double redate = chance(0.5) ? 0.05 : 0.0;
   const double giveUp = chance(0.5) ? 0.05 : 0.0;
+  const bool leaves = chance(0.5);
   // Claims are dated by the expected arrival at the corridor, up to `ahead` steps from now (the
   // tracker dates a claim from afar by its distance), so the order of claims is not that of their
   // making, and promises given while idle meet claims that precede them.
@@ -285,7 +302,12 @@ Outcome runSchedule(std::uint64_t seed) {
     for (int i = 0; i < n; ++i) {
       Walker& w = walkers[i];
       CorridorHandshake& h = hs[i];
-      if (w.dead || w.done()) continue;
+      if (w.dead) continue;
+      if (w.done()) {
+        // Done with the corridor: some leave the group (and publish that from then on).
+        if (leaves && h.status() != HandshakeStatus::kDone) h.leave();
+        continue;
+      }
       const Walker::Pass& pass = w.passes[w.next];
       if (w.insideAt >= 0) {
         if (step - w.insideAt >= pass.dwell) {

@@ -149,6 +149,7 @@ FleetPlan fromPlanFile(const proto::PlanFile& file, const std::string& path, con
     }
     plan.agents.push_back(std::move(a));
   }
+  markStartsBehind(plan.agents);
   return plan;
 }
 

@@ -81,10 +81,8 @@ std::vector<Cell> keepingTheWayOut(const CorridorMap& corridors, const std::vect
 // loop by which the planner took one of them out of the corridor and back, to let the other
 // through, would leave both facing each other inside from the start, and with both holding the
 // corridor (they start inside) the agents queued at both ends would wait for them for good.
-// Returns, per agent, whether it starts behind an agent of the other direction (fleet_plan.h).
-std::vector<bool> followedPaths(const CorridorMap& corridors,
-                                std::vector<std::vector<Cell>>& paths) {
-  std::vector<std::vector<Cell>> raw = paths;
+void followedPaths(const CorridorMap& corridors, std::vector<std::vector<Cell>>& paths) {
+  const std::vector<std::vector<Cell>> raw = paths;
   std::vector<int> direction(paths.size(), -1);
   // Per corridor, the agents that start inside it.
   std::map<int, std::vector<std::size_t>> startsIn;
@@ -93,35 +91,15 @@ std::vector<bool> followedPaths(const CorridorMap& corridors,
     direction[i] = startDirection(corridors, paths[i]);
     if (direction[i] >= 0) startsIn[corridors.corridorAt(paths[i].front())].push_back(i);
   }
-  std::vector<bool> behind(paths.size(), false);
   for (const auto& [corridor, agents] : startsIn) {
-    const auto bothWays = [&] {
-      int seen = 0;
-      for (const std::size_t i : agents) seen |= 1 << direction[i];
-      return seen == 3;
-    };
-    if (!bothWays()) continue;
+    int seen = 0;
+    for (const std::size_t i : agents) seen |= 1 << direction[i];
+    if (seen != 3) continue;
     for (const std::size_t i : agents) {
       std::vector<Cell> planned = keepingTheWayOut(corridors, raw[i]);
-      const int d = startDirection(corridors, planned);
-      if (d == direction[i]) continue;
-      paths[i] = std::move(planned);
-      direction[i] = d;
+      if (startDirection(corridors, planned) != direction[i]) paths[i] = std::move(planned);
     }
-    if (!bothWays()) continue;
-    // Still both: the direction of the agent that leaves first in the plan holds the corridor.
-    std::size_t first = agents.front();
-    int firstLeaves = -1;
-    for (const std::size_t i : agents) {
-      const int leaves = corridorTraversals(corridors, paths[i]).front().lastPathIndex;
-      if (firstLeaves < 0 || leaves < firstLeaves) {
-        first = i;
-        firstLeaves = leaves;
-      }
-    }
-    for (const std::size_t i : agents) behind[i] = direction[i] != direction[first];
   }
-  return behind;
 }
 
 }  // namespace
@@ -150,9 +128,8 @@ FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tas
     }
   }
   // The summary above reports the planner's own paths; agents follow them without loops.
-  std::vector<bool> behind(tasks.size(), false);
   if (behaviour.dependencies)
-    behind = followedPaths(world.corridors, guidance.paths);
+    followedPaths(world.corridors, guidance.paths);
   else
     for (std::vector<Cell>& path : guidance.paths) path = withoutRevisits(path);
   DependencyGroups groups;
@@ -161,13 +138,39 @@ FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tas
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     AgentPlan agent;
     if (behaviour.dependencies) agent.traversals = groups.traversalsByAgent[i];
-    agent.startsBehind = behind[i];
     agent.waypoints = waypointsAlong(world, guidance.paths[i], tasks[i], agent.traversals);
     agent.guidance = std::move(guidance.paths[i]);
     plan.agents.push_back(std::move(agent));
   }
   plan.dependencyGroups = std::move(groups.members);
+  markStartsBehind(plan.agents);
   return plan;
+}
+
+void markStartsBehind(std::vector<AgentPlan>& agents) {
+  // Per corridor, the agents whose path starts inside it and goes somewhere.
+  std::map<int, std::vector<std::size_t>> startsIn;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    AgentPlan& a = agents[i];
+    a.startsBehind = false;
+    if (a.guidance.size() < 2 || a.traversals.empty() || a.traversals.front().entersFromOutside)
+      continue;
+    startsIn[a.traversals.front().corridor].push_back(i);
+  }
+  for (const auto& [corridor, starting] : startsIn) {
+    int seen = 0;
+    for (const std::size_t i : starting) seen |= 1 << agents[i].traversals.front().direction;
+    if (seen != 3) continue;
+    // The direction of the agent that leaves first in the plan holds the corridor.
+    std::size_t first = starting.front();
+    for (const std::size_t i : starting)
+      if (agents[i].traversals.front().lastPathIndex <
+          agents[first].traversals.front().lastPathIndex)
+        first = i;
+    const int holding = agents[first].traversals.front().direction;
+    for (const std::size_t i : starting)
+      agents[i].startsBehind = agents[i].traversals.front().direction != holding;
+  }
 }
 
 }  // namespace corca

@@ -33,10 +33,15 @@ struct FleetPlan {
 // Agents whose paths start inside one corridor in opposite directions would both hold it from the
 // start (docs/corridor-tokens.md, "Starting inside"). Where the planner backs one of them out of
 // it first, that way out is kept, though it is a loop of its path; where opposite directions
-// still start inside, the direction of the agent that leaves first in the plan holds it and the
-// others are marked startsBehind.
+// still start inside, markStartsBehind decides.
 // Throws InputError naming the agent when a goal cannot be reached.
 FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tasks,
                      const GuidanceOptions& options = GuidanceOptions{});
+
+// AgentPlan::startsBehind from the plans' traversals: where agents start inside one corridor in
+// opposite directions, the direction of the agent that leaves it first in the plan (ties: the
+// lower id) holds it, and the agents of the other direction start behind. A plan read from a file
+// gets it the same way, so saved plans and DDS fleets behave as the in-process run.
+void markStartsBehind(std::vector<AgentPlan>& agents);
 
 }  // namespace corca

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/engine/simulation.h"
+#include "io/plan_io.h"
 #include "tests/unit/test_grids.h"
 
 namespace corca {
@@ -72,6 +73,18 @@ TEST(CorridorStartInside, MovingApartTheOneLeavingLaterStartsBehind) {
   // Without the plan's order both hold the corridor from the first step, and the counter sees it.
   s.plan.agents[1].startsBehind = false;
   EXPECT_GT(s.run(stop), 0);
+}
+
+TEST(CorridorStartInside, APlanReadFromItsFileStartsTheSameAgentsBehind) {
+  const Grid grid = test::twoRooms();
+  StartInside s({{grid.centre({7, 3}), grid.centre({3, 3}), 2},
+                 {grid.centre({10, 3}), grid.centre({15, 3}), 3}});
+  const proto::PlanFile file =
+      io::toPlanFile(s.plan, s.world->params, grid, s.tasks, "two-rooms", "two-rooms.scen");
+  const FleetPlan read = io::fromPlanFile(file, "two-rooms.plan", grid, s.tasks, "two-rooms");
+  ASSERT_EQ(read.agents.size(), 2u);
+  EXPECT_FALSE(read.agents[0].startsBehind);
+  EXPECT_TRUE(read.agents[1].startsBehind);
 }
 
 TEST(CorridorStartInside, TheCounterSeesBothDirectionsInsideOncePerCorridorAndStep) {

@@ -8,9 +8,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <random>
 #include <stdexcept>
+
+#include "common/protocol/agent_handshakes.h"
 
 namespace corca {
 namespace {
@@ -150,6 +153,27 @@ TEST(TokenHandshake, MisuseIsRefused) {
   ASSERT_TRUE(a.tryEnter());
   EXPECT_THROW(a.claim(1, 2), std::logic_error);
   EXPECT_THROW(CorridorHandshake(-1, 0, {}), std::invalid_argument);
+}
+
+TEST(TokenHandshake, AnAgentsHandshakesAreThoseOfItsPlansCorridorsAndRouteTokens) {
+  // Corridor 0: agents 0 and 1; corridor 1: none; corridor 2: 1 and 2.
+  const std::vector<std::array<std::vector<int>, 2>> groups = {
+      {std::vector<int>{0}, std::vector<int>{1}}, {}, {std::vector<int>{1, 2}, {}}};
+  AgentHandshakes zero(0, groups);
+  AgentHandshakes one(1, groups);
+  EXPECT_EQ(zero.corridors(), std::vector<std::int32_t>{0});
+  EXPECT_EQ(one.corridors(), (std::vector<std::int32_t>{0, 2}));
+  EXPECT_EQ(zero.of(2), nullptr);
+  one.of(0)->claim(1, 3);
+  for (int k = 0; k < 2; ++k) {
+    for (const HandshakeToken& t : one.publish()) zero.receive(t);
+    for (const HandshakeToken& t : zero.publish()) one.receive(t);
+  }
+  EXPECT_TRUE(one.of(0)->tryEnter());  // 0 acknowledged; 2 is not in corridor 0's group
+  one.of(2)->claim(0, 4);
+  EXPECT_FALSE(one.of(2)->tryEnter());
+  one.memberLost(2);
+  EXPECT_TRUE(one.of(2)->tryEnter());
 }
 
 // --- The property test --------------------------------------------------------------------

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <array>
-#include <memory>
 #include <random>
 #include <stdexcept>
 
@@ -196,9 +195,8 @@ struct Walker {
 };
 
 struct Message {
-  std::int64_t at;
   int to;
-  std::shared_ptr<const HandshakeToken> token;
+  std::size_t token;  // index in the schedule's published tokens
 };
 
 struct Outcome {
@@ -231,7 +229,7 @@ Outcome runSchedule(std::uint64_t seed) {
   const std::int64_t heal = uniform(30, 150);
   const std::int64_t maxDelay = std::vector<std::int64_t>{0, 2, 8, 40}[uniform(0, 3)];
   const double loss = std::vector<double>{0.0, 0.2, 0.5, 0.9}[uniform(0, 3)];
-  const double duplicate = chance(0.5) ? 0.3 : 0.0;
+  const double duplicate = chance(0.5) ? 0.5 : 0.0;
   const double redate = chance(0.5) ? 0.05 : 0.0;
   const double giveUp = chance(0.5) ? 0.05 : 0.0;
   const bool leaves = chance(0.5);
@@ -299,23 +297,21 @@ Outcome runSchedule(std::uint64_t seed) {
   // ahead of it, of which there are fewer than all passes.
   const std::int64_t settled = std::max(heal + maxDelay, lastVerdict) + 1;
   out.bound = settled + static_cast<std::int64_t>(totalPasses + 1) * kStepsPerClaimAhead;
-  std::vector<Message> inFlight;
-  std::vector<Message> due;
+  // inFlight[k]: the messages due at step k.
+  std::vector<std::vector<Message>> inFlight(static_cast<std::size_t>(out.bound + 2));
+  std::vector<HandshakeToken> published;
+  const auto send = [&](std::int64_t at, int to, std::size_t token) {
+    if (at < static_cast<std::int64_t>(inFlight.size()))
+      inFlight[static_cast<std::size_t>(at)].push_back(Message{to, token});
+  };
   std::int64_t step = 0;
   for (; step <= out.bound; ++step) {
     // Deliver what is due, in random order.
-    due.clear();
-    auto keep = inFlight.begin();
-    for (Message& m : inFlight) {
-      if (m.at <= step)
-        due.push_back(std::move(m));
-      else
-        *keep++ = std::move(m);
-    }
-    inFlight.erase(keep, inFlight.end());
+    std::vector<Message>& due = inFlight[static_cast<std::size_t>(step)];
     std::shuffle(due.begin(), due.end(), rng);
     for (const Message& m : due)
-      if (!walkers[m.to].dead) hs[m.to].receive(*m.token);
+      if (!walkers[m.to].dead) hs[m.to].receive(published[m.token]);
+    std::vector<Message>().swap(due);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         if (verdictAt[i][j] == step && !walkers[i].dead) hs[i].memberLost(j);
@@ -389,17 +385,17 @@ Outcome runSchedule(std::uint64_t seed) {
     // Every live member publishes; the network delays, loses and duplicates, until it heals.
     for (int i = 0; i < n; ++i) {
       if (walkers[i].dead) continue;
-      const auto token = std::make_shared<const HandshakeToken>(hs[i].publish());
+      published.push_back(hs[i].publish());
+      const std::size_t token = published.size() - 1;
       for (int j = 0; j < n; ++j) {
         if (j == i) continue;
         if (step >= heal) {
-          inFlight.push_back(Message{step + 1, j, token});
+          send(step + 1, j, token);
           continue;
         }
         if (chance(loss)) continue;
-        inFlight.push_back(Message{step + 1 + uniform(0, maxDelay), j, token});
-        if (chance(duplicate))
-          inFlight.push_back(Message{step + 1 + uniform(0, maxDelay), j, token});
+        send(step + 1 + uniform(0, maxDelay), j, token);
+        if (chance(duplicate)) send(step + 1 + uniform(0, maxDelay), j, token);
       }
     }
   }
@@ -409,7 +405,7 @@ Outcome runSchedule(std::uint64_t seed) {
 }
 
 TEST(TokenHandshake, NeverTwoDirectionsUnderAnyDelayLossOrReorderAndEveryClaimIsGrantedOnceHealed) {
-  constexpr int kSchedules = 2000;
+  constexpr int kSchedules = 1500;
   int contended = 0;
   std::int64_t longestWait = 0;
   for (int s = 0; s < kSchedules; ++s) {

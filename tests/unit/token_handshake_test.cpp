@@ -1,5 +1,5 @@
 // The delay-proof corridor handshake (common/protocol/token_handshake.h): its rules on hand-made
-// exchanges, and a property test that runs it under thousands of random schedules of delay, loss,
+// exchanges, and a property test that runs it under 1500 random schedules of delay, loss,
 // duplication and reordering, with members lost on the way, checking at every step that no two
 // live members are granted or inside in opposite directions, and that once the network is perfect
 // every claim is granted within the bound of docs/corridor-tokens.md ("Under delay").

@@ -30,6 +30,8 @@ struct AgentOptions {
   // The robots' ROS 2 interface (docs/robot-interface.md): the namespace of agent i is this
   // pattern with "{id}" replaced by i; the rest of `robot` is the same for every robot.
   std::string robotNamespace = "robot{id}";
+  std::string base = "holonomic";  // the robots' base: holonomic or diff-drive
+  double actuationDelay = 0.02;    // s from a command to the base acting on it
   dds::RobotInterfaceOptions robot;
 };
 

@@ -51,6 +51,12 @@ int main(int argc, char** argv) {
   app.add_option("--robot-ns", options.robotNamespace,
                  "With --clock wall: each robot's ROS 2 namespace, {id} standing for the agent "
                  "(its base listens on rt/<ns>/cmd_vel and reports rt/<ns>/odom)");
+  app.add_option("--base", options.base,
+                 "With --clock wall: the robots' base, holonomic or diff-drive (docs/realtime.md)")
+      ->check(CLI::IsMember({"holonomic", "diff-drive"}));
+  app.add_option("--actuation-delay-s", options.actuationDelay,
+                 "With --clock wall: seconds from a command to the base acting on it")
+      ->check(CLI::Range(0.0, 0.09));
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);

@@ -19,9 +19,10 @@
 #include "common/config/behaviour.h"
 #include "common/engine/agent_block.h"
 #include "common/engine/audience.h"
+#include "common/kinematics/trackable_velocities.h"
+#include "common/kinematics/velocity_tracker.h"
 #include "common/realtime/cycle_schedule.h"
 #include "common/realtime/neighbour_memory.h"
-#include "common/robot/frames.h"
 #include "common/robot/pose_filter.h"
 #include "common/robot/pose_log.h"
 #include "common/robot/ros_names.h"
@@ -86,6 +87,13 @@ class WallAgent {
     poseTime_.assign(block_->size(), 0.0);
     blind_.assign(block_->size(), false);
     headings_.assign(block_->size(), 0.0);
+    baseCommands_.assign(block_->size(), BaseCommand{});
+    tracker_.kind = *parseBaseKind(options_.base);
+    tracker_.limits.maxSpeed = params.maxSpeed;
+    tracker_.cycle = params.dt;
+    tracker_.delay = options_.actuationDelay;
+    if (auto bad = checkTrackerConfig(tracker_))
+      throw std::runtime_error(name() + ": the base: " + *bad);
     const robot::PoseFilterParams hygiene{params.maxSpeed, kPoseSlack,
                                           options_.poseTimeout / options_.speed, 10};
     for (std::int32_t id = options_.first; id < options_.first + options_.count; ++id) {
@@ -192,28 +200,37 @@ class WallAgent {
       if (sent >= k - kTokenCycles) bus.publish(token);
     }
     bus.advance();
+    if (tracker_.kind == BaseKind::kDifferential) {
+      for (std::size_t i = 0; i < block_->size(); ++i)
+        block_->limitVelocities(i,
+                                trackableSet(tracker_, headings_[i], baseCommands_[i]).halfPlanes);
+    }
     block_->decide(k, bus);
 
     const auto& decisions = block_->lastDecisions();
-    for (std::size_t i = 0; i < block_->size(); ++i)
-      commands_[i] = blind_[i] ? Vec2::Zero() : limited(decisions[i].velocity, commands_[i]);
+    for (std::size_t i = 0; i < block_->size(); ++i) {
+      if (blind_[i]) {
+        baseCommands_[i] = BaseCommand{};
+        commands_[i] = Vec2::Zero();
+        continue;
+      }
+      // The base follows ORCA's velocity within its limits; a differential one within eps of it
+      // (its ORCA kept to the velocities it can track). Neighbours hear the velocity it
+      // follows: the base's own for a holonomic one, ORCA's for a differential one.
+      // Parked, a differential base stands still: to correct the last centimetres sideways it
+      // would have to turn in place, and it would chase the pose noise for ever.
+      const bool parkedDiff =
+          tracker_.kind == BaseKind::kDifferential && decisions[i].mode == AgentMode::kParked;
+      const Vec2 u = parkedDiff ? Vec2::Zero() : decisions[i].velocity;
+      baseCommands_[i] = trackVelocity(tracker_, u, headings_[i], baseCommands_[i]);
+      commands_[i] = tracker_.kind == BaseKind::kDifferential
+                         ? u
+                         : worldVelocity(baseCommands_[i], headings_[i]);
+    }
     block_->command(commands_);
     commandBases(now);
     publish(k, false);
   }
-
-  // Velocity changes within what the base can do in one cycle (a_max dt).
-  Vec2 limited(const Vec2& wanted, const Vec2& previous) const {
-    const Params& params = fleet_.world->params;
-    Vec2 v = wanted;
-    const double speed = v.norm();
-    if (speed > params.maxSpeed) v *= params.maxSpeed / speed;
-    const Vec2 change = v - previous;
-    const double most = kMaxAcceleration * params.dt;
-    if (change.norm() > most) v = previous + change * (most / change.norm());
-    return v;
-  }
-  static constexpr double kMaxAcceleration = 2.0;  // m/s^2, the bases of issue 21's targets
 
   // Every state addressed to this block, and the beacons, into the neighbour memory; tokens by
   // the cycle they were sent in.
@@ -286,9 +303,8 @@ class WallAgent {
   void commandBases(double now) {
     const double stamp = startSystem_ + now / options_.speed;
     for (std::size_t i = 0; i < block_->size(); ++i) {
-      const robot::PlanarVelocity v =
-          robot::mapToBase({commands_[i].x(), commands_[i].y()}, headings_[i]);
-      robots_[i]->publishCommand(v.x, v.y, 0.0, stamp);
+      const BaseCommand& c = baseCommands_[i];
+      robots_[i]->publishCommand(c.vx, c.vy, c.omega, stamp);
     }
   }
 
@@ -381,8 +397,10 @@ class WallAgent {
   std::vector<bool> blind_;
   std::vector<std::unique_ptr<dds::RobotLink>> robots_;  // per hosted agent, its base
   std::vector<robot::PoseFilter> poseFilters_;
-  std::vector<double> headings_;  // per hosted agent, from its newest pose
-  double startSystem_ = 0.0;      // cycle 0 on the system clock (s since the epoch)
+  std::vector<double> headings_;           // per hosted agent, from its newest pose
+  std::vector<BaseCommand> baseCommands_;  // per hosted agent, in its base's frame
+  TrackerConfig tracker_;
+  double startSystem_ = 0.0;  // cycle 0 on the system clock (s since the epoch)
   std::map<std::int32_t, std::map<std::int64_t, CorridorToken>> tokens_;  // by sender, cycle
   std::set<std::int32_t> clockWarned_;
   std::int64_t badStates_ = 0;

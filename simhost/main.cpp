@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--record", options.recordPath, "Write the run record here (as corca run does)");
   app.add_option("--record-every", options.recordEvery, "Record one frame every K steps (1)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--base", options.base,
+                 "With --clock wall: the robots' base, holonomic or diff-drive")
+      ->check(CLI::IsMember({"holonomic", "diff-drive"}));
   app.add_option("--robot-ns", options.robotNamespace,
                  "With --clock wall: each robot's ROS 2 namespace, {id} standing for the agent");
   corca::dds::addProcessFlags(app, options.process);

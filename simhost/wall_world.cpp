@@ -83,8 +83,8 @@ class WallWorld {
     limits.maxSpeed = params.maxSpeed;
     limits.maxAccel = options_.maxAcceleration;
     for (std::size_t i = 0; i < agents_; ++i) {
-      bodies_.push_back(Body{BaseBody(BaseKind::kHolonomic, limits, options_.actuationDelay,
-                                      Pose2{fleet_.tasks[i].start, 0.0}),
+      bodies_.push_back(Body{BaseBody(*parseBaseKind(options_.base), limits,
+                                      options_.actuationDelay, Pose2{fleet_.tasks[i].start, 0.0}),
                              0.0, false});
       previous_.push_back(fleet_.tasks[i].start);
       dds::RobotInterfaceOptions link;

@@ -25,8 +25,11 @@
 namespace corca {
 
 struct SelfState {
-  Vec2 position = Vec2::Zero();
-  Vec2 velocity = Vec2::Zero();
+  SelfState(Vec2 p = Vec2::Zero(), Vec2 v = Vec2::Zero(), std::span<const HalfPlane> t = {})
+      : position(std::move(p)), velocity(std::move(v)), trackable(t) {}
+
+  Vec2 position;
+  Vec2 velocity;
   // The velocities its base can follow this step, as hard half-planes for ORCA; empty for a
   // holonomic base (lock-step). A differential base's set (common/kinematics, docs/realtime.md).
   std::span<const HalfPlane> trackable;

@@ -44,6 +44,7 @@ struct LaunchFlags {
   int agentsPerProcess = 1;
   bool realtime = false;
   std::string clock = "lockstep";
+  std::string base = "holonomic";
   double speed = 1.0;
   bool tolerateLoss = false;
   bool json = false;
@@ -110,6 +111,8 @@ class Launch {
     const auto launched = Clock::now();
     if (flags_.realtime && flags_.clock == "wall")
       throw flags::UsageError("--realtime paces lock-step; --clock wall runs in real time already");
+    if (flags_.base != "holonomic" && flags_.clock != "wall")
+      throw flags::UsageError("--base diff-drive needs --clock wall");
     if (flags_.speed != 1.0 && !flags_.realtime && flags_.clock != "wall")
       throw flags::UsageError("--speed needs --realtime or --clock wall");
     const Params params = flags_.params.resolve();
@@ -146,7 +149,8 @@ class Launch {
     const bool wall = flags_.clock == "wall";
     const std::string speed = fmt::format("{:g}", flags_.speed);
     if (flags_.realtime) simhost.insert(simhost.end(), {"--realtime", "--speed", speed});
-    if (wall) simhost.insert(simhost.end(), {"--clock", "wall", "--speed", speed});
+    if (wall)
+      simhost.insert(simhost.end(), {"--clock", "wall", "--speed", speed, "--base", flags_.base});
     std::string recordPath = flags_.record;
     if (recordPath.empty() && !flags_.picture.empty()) recordPath = (logs_ / "run.rec").string();
     if (!recordPath.empty()) {
@@ -176,7 +180,8 @@ class Launch {
         argv.insert(argv.end(), {"--id", block});
       else
         argv.insert(argv.end(), {"--ids", block});
-      if (wall) argv.insert(argv.end(), {"--clock", "wall", "--speed", speed});
+      if (wall)
+        argv.insert(argv.end(), {"--clock", "wall", "--speed", speed, "--base", flags_.base});
       group_.start(withBus(argv), (logs_ / ("agent-" + block + ".out")).string(),
                    (logs_ / ("agent-" + block + ".log")).string());
     }
@@ -321,6 +326,11 @@ Command addLaunchCommand(CLI::App& parent) {
                    "agent runs its own loop on the wall clock against a real-time "
                    "world (docs/realtime.md)")
       ->check(CLI::IsMember({"lockstep", "wall"}));
+  c.app
+      ->add_option(
+          "--base", flags->base,
+          "With --clock wall: the robots' base, holonomic or diff-drive (docs/realtime.md)")
+      ->check(CLI::IsMember({"holonomic", "diff-drive"}));
   c.app
       ->add_option("--speed", flags->speed,
                    "With --realtime or --clock wall: F times faster than real time")

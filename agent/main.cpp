@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "agent/agent_process.h"
+#include "common/robot/ros_names.h"
 #include "dds/process_main.h"
 
 namespace {
@@ -60,6 +61,11 @@ int main(int argc, char** argv) {
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);
+    // The namespace every robot's topics hang from: refused here, naming it, before any DDS.
+    if (const auto ns = corca::robot::normaliseNamespace(
+            corca::robot::robotNamespace(options.robotNamespace, 0));
+        !ns.ok())
+      throw CLI::ValidationError("--robot-ns", ns.error);
     if (idFlag->count() == 0 && idsFlag->count() == 0) throw CLI::RequiredError("--id or --ids");
     if (idsFlag->count() > 0 && !parseRange(ids, options.first, options.count))
       throw CLI::ValidationError("--ids", "expected A-B with 0 <= A <= B, got '" + ids + "'");

@@ -1,6 +1,7 @@
 // corca-simhost: steps the shared clock of a distributed run and prints its result.
 #include <CLI/CLI.hpp>
 
+#include "common/robot/ros_names.h"
 #include "dds/process_main.h"
 #include "simhost/sim_host.h"
 
@@ -48,6 +49,11 @@ int main(int argc, char** argv) {
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);
+    // The namespace every robot's topics hang from: refused here, naming it, before any DDS.
+    if (const auto ns = corca::robot::normaliseNamespace(
+            corca::robot::robotNamespace(options.robotNamespace, 0));
+        !ns.ok())
+      throw CLI::ValidationError("--robot-ns", ns.error);
     if (app.count("--speed") > 0 && !options.realtime && options.clock != "wall")
       throw CLI::ValidationError("--speed", "needs --realtime or --clock wall");
     if (options.realtime && options.clock == "wall")

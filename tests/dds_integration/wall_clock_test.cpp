@@ -77,5 +77,19 @@ TEST(WallClock, SpeedWithoutAClockThatUsesItIsAUsageError) {
   EXPECT_NE(o.err.find("--speed needs --realtime or --clock wall"), std::string::npos) << o.err;
 }
 
+// A namespace ROS 2 would refuse is one line naming it, exit 2, before any process joins DDS.
+TEST(WallClock, ABadRobotNamespaceIsRefusedByName) {
+  TempDir dir("wall-ns");
+  for (const std::string& program : {kAgent, kSimHost}) {
+    std::vector<std::string> argv = {program,        "--clock",  "wall", "--robot-ns",
+                                     "robot{id}/9x", "--domain", "195"};
+    if (program == kAgent) argv.insert(argv.begin() + 1, {"--id", "0"});
+    const Output o = runToEnd(argv, dir, "ns");
+    EXPECT_EQ(o.code, 2) << program;
+    EXPECT_NE(o.err.find("--robot-ns"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("robot0/9x"), std::string::npos) << o.err;
+  }
+}
+
 }  // namespace
 }  // namespace corca::it

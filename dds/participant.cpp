@@ -77,6 +77,16 @@ void applyLimits(fdds::ResourceLimitsQosPolicy& limits, TopicKind kind) {
   limits.allocated_samples = 2;
 }
 
+// Beacons are periodic and only the newest counts: best effort and volatile, so that a fleet's
+// every-to-every topic costs no acknowledgements or heartbeats; a lost one is replaced by the
+// next (docs/realtime.md).
+void beaconQos(TopicKind kind, fdds::ReliabilityQosPolicy& reliability,
+               fdds::DurabilityQosPolicy& durability) {
+  if (kind != TopicKind::kBeacon) return;
+  reliability.kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+  durability.kind = fdds::VOLATILE_DURABILITY_QOS;
+}
+
 Duration_t seconds(double s) {
   const auto whole = static_cast<std::int32_t>(s);
   return Duration_t(whole, static_cast<std::uint32_t>((s - whole) * 1e9));
@@ -221,6 +231,7 @@ fdds::DataWriter* Participant::createWriter(fdds::Topic* topic, TopicKind kind) 
   qos.reliable_writer_qos().times.heartbeatPeriod = seconds(0.05);
   qos.data_sharing().off();
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
+  beaconQos(kind, qos.reliability(), qos.durability());
   // The setup is large (the whole plan) and goes out in fragments.
   if (kind == TopicKind::kSetup) qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
   fdds::DataWriter* w = publisher_->create_datawriter(topic, qos);
@@ -239,6 +250,7 @@ fdds::DataReaderQos readerQos(TopicKind kind) {
   applyLimits(qos.resource_limits(), kind);
   qos.data_sharing().off();
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
+  beaconQos(kind, qos.reliability(), qos.durability());
   return qos;
 }
 

@@ -176,6 +176,8 @@ class WallWorld {
       std::this_thread::sleep_until(start_ +
                                     std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(t / options_.speed)));
+      // A world that falls behind its own clock applies commands late: say by how much.
+      worldLag_ = std::max(worldLag_, runNow() - t);
       takeCommands();
       integrate(t, h);
       ++n;
@@ -378,6 +380,7 @@ class WallWorld {
     rt.set_world_hz(static_cast<std::int32_t>(options_.worldHz));
     rt.set_makespan_cap_s(capSeconds_);
     rt.set_contacts(contacts_);
+    rt.set_world_lag_max_ms(1e3 * worldLag_ / options_.speed);
     const std::string line = io::toJson(result);
     std::cout << line << "\n" << std::flush;
     if (!options_.resultPath.empty()) io::writeTextFile(options_.resultPath, line + "\n");
@@ -421,6 +424,7 @@ class WallWorld {
   double startupSeconds_ = 0.0;
   double capSeconds_ = 0.0;
   double minSeparation_ = 1e9;
+  double worldLag_ = 0.0;  // run s its integration fell behind its clock, at most
   std::int32_t corridorConflicts_ = 0;
   std::int64_t badCommands_ = 0;
 };

@@ -97,9 +97,11 @@ void printSummary(const proto::RunResult& r, double peakRssMb, std::size_t agent
     const proto::RealtimeSummary& t = r.realtime();
     std::printf(
         "  wall clock x%g: %lld cycles, %lld deadline misses; cycle start lag p50 %.2f ms, p99 "
-        "%.2f ms; neighbour state age p99 %.0f ms; closest centres %.3f m\n",
+        "%.2f ms; neighbour state age p99 %.0f ms; closest centres %.3f m; contact episodes "
+        "%d; world lag at most %.1f ms\n",
         t.speed(), static_cast<long long>(t.cycles()), static_cast<long long>(t.deadline_misses()),
-        t.start_lag_p50_ms(), t.start_lag_p99_ms(), t.state_age_p99_ms(), t.min_separation());
+        t.start_lag_p50_ms(), t.start_lag_p99_ms(), t.state_age_p99_ms(), t.min_separation(),
+        t.contacts(), t.world_lag_max_ms());
   }
 }
 

@@ -1,7 +1,10 @@
 #include "dds/ready_roster.h"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
+
+#include "dds/take.h"
 
 namespace corca::dds {
 
@@ -18,6 +21,25 @@ membership::ReadyNote noteOf(const idl::Ready& note) {
 
 void ReadyRoster::add(const idl::Ready& note, const eprosima::fastrtps::rtps::GuidPrefix_t& from) {
   if (auto refusal = roster_.add(noteOf(note), peerOf(from))) throw std::runtime_error(*refusal);
+}
+
+std::vector<membership::HostedBlock> awaitAgents(eprosima::fastdds::dds::DataReader* reader,
+                                                 Wakeup& wakeup, std::size_t agents,
+                                                 const std::string& runId,
+                                                 const ProcessFlags& flags,
+                                                 const std::atomic<bool>& stop) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(flags.waitSeconds);
+  ReadyRoster roster(agents, runId);
+  std::uint64_t seen = wakeup.count();
+  for (;;) {
+    if (stop) throw std::runtime_error("interrupted while waiting for the agents");
+    for (auto& [note, info] : takeAll<idl::Ready>(reader)) roster.add(note, writerPrefix(info));
+    if (roster.agentsComplete()) return roster.blocks();
+    if (std::chrono::steady_clock::now() > deadline)
+      throw std::runtime_error(membership::neverReadyText(roster.missing(), flags.bus.domain));
+    seen = wakeup.waitAfter(seen, std::chrono::milliseconds(50));
+  }
 }
 
 }  // namespace corca::dds

@@ -3,6 +3,7 @@
 // coordinator and the sim host both wait on it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <fastdds/rtps/common/GuidPrefix_t.hpp>
 #include <string>
@@ -11,6 +12,8 @@
 #include "common/membership/id_list.h"
 #include "common/membership/peer.h"
 #include "common/membership/roster.h"
+#include "dds/bus_flags.h"
+#include "dds/participant.h"
 #include "idl/corca_messages.h"
 
 namespace corca::dds {
@@ -37,5 +40,14 @@ class ReadyRoster {
  private:
   membership::Roster roster_;
 };
+
+// Waits on `reader` (woken through `wakeup`) until every agent of a fleet of `agents` has a ready
+// process; the blocks, sorted by first agent. Throws std::runtime_error naming the missing
+// agents and the domain after flags.waitSeconds, or when `stop` is set.
+std::vector<membership::HostedBlock> awaitAgents(eprosima::fastdds::dds::DataReader* reader,
+                                                 Wakeup& wakeup, std::size_t agents,
+                                                 const std::string& runId,
+                                                 const ProcessFlags& flags,
+                                                 const std::atomic<bool>& stop);
 
 }  // namespace corca::dds

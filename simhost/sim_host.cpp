@@ -136,22 +136,10 @@ class SimHost {
   }
 
   void awaitProcesses() {
-    const auto deadline =
-        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
-    dds::ReadyRoster roster(agents_, fleet_.runId);
-    std::uint64_t seen = wakeup_.count();
-    for (;;) {
-      if (stop_) throw std::runtime_error("interrupted while waiting for the agents");
-      for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader_))
-        roster.add(note, dds::writerPrefix(info));
-      if (roster.agentsComplete()) break;
-      if (Clock::now() > deadline)
-        throw std::runtime_error(
-            membership::neverReadyText(roster.missing(), options_.process.bus.domain));
-      seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
-    }
+    const std::vector<membership::HostedBlock> blocks =
+        dds::awaitAgents(readyReader_, wakeup_, agents_, fleet_.runId, options_.process, stop_);
     const double lease = options_.process.bus.leaseSeconds;
-    membership_.emplace(roster.blocks(), fleet_.runId,
+    membership_.emplace(blocks, fleet_.runId,
                         membership::Timing{lease / 2.0, options_.process.waitSeconds, "s"},
                         options_.tolerateLoss);
   }

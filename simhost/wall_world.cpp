@@ -130,21 +130,8 @@ class WallWorld {
   }
 
   void awaitProcesses() {
-    const auto deadline =
-        Clock::now() + std::chrono::duration<double>(options_.process.waitSeconds);
-    dds::ReadyRoster roster(agents_, fleet_.runId);
-    std::uint64_t seen = wakeup_.count();
-    for (;;) {
-      if (stop_) throw std::runtime_error("interrupted while waiting for the agents");
-      for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader_))
-        roster.add(note, dds::writerPrefix(info));
-      if (roster.agentsComplete()) break;
-      if (Clock::now() > deadline)
-        throw std::runtime_error(
-            membership::neverReadyText(roster.missing(), options_.process.bus.domain));
-      seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
-    }
-    blocks_ = roster.blocks();
+    blocks_ =
+        dds::awaitAgents(readyReader_, wakeup_, agents_, fleet_.runId, options_.process, stop_);
   }
 
   // Run time now (s): wall time since cycle 0 times the speed.

@@ -34,6 +34,10 @@ set(CORCA_CORE_FLAGS "" CACHE STRING "Extra compile flags for the modules of com
 if(CORCA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # A position-independent executable built with the sanitizers carries close to a million
+  # relocations that the loader applies at every start (0.1 CPU-s), and the tests start the
+  # binaries hundreds of times: the sanitizer build links fixed-address executables.
+  add_link_options(-no-pie)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it (.ci/run): installs what is missing (scripts/setup.sh),
-# builds the whole tree once with AddressSanitizer and UndefinedBehaviorSanitizer into
-# build-asan/, and runs every test through ctest on that build: the unit tests, the command line,
-# DDS (real processes on real Fast DDS), the replay page in a browser and the layer checks. So
-# the sanitizers watch the core, io, the CLI and the DDS processes alike, and the tree is
-# compiled once. Prints the time of each part.
-# CORCA_SKIP_SANITIZE=1 runs the same tests on the Release build in build/ instead.
+# then builds two trees and runs every test through ctest:
+#   build-asan/  AddressSanitizer and UndefinedBehaviorSanitizer: the core (at -O1), io and the
+#                unit tests, which run there. The sanitizers watch the code the unit tests drive.
+#   build-ci/    no sanitizers, -O1: the programs and the tests that start them (command line,
+#                DDS processes on real Fast DDS, the replay page in a browser) and the layer
+#                checks. Under the sanitizers these processes took four times the CPU.
+# Prints the time of each part.
+# CORCA_SKIP_SANITIZE=1 runs every test on the Release build in build/ instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
@@ -18,25 +20,36 @@ part() {
 CORCA_SETUP_BUILD=0 bash scripts/setup.sh
 part "set-up (packages)"
 
-if [ "${CORCA_SKIP_SANITIZE:-0}" = "1" ]; then
-  dir=build
-  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-else
-  dir=build-asan
-  # The core at -O1, where the tests spend their time; the layers above it unoptimised, where
-  # the compile time goes; -g1 gives the sanitizers' reports file and line.
-  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
-    -DCORCA_CORE_FLAGS=-O1 -DCORCA_SANITIZE=ON >/dev/null
-fi
-cmake --build "$dir" -j "$(nproc)"
-part "build ($dir)"
-
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 # Leaks of libraries corca links but does not own (fontconfig, under cairo) are not reported.
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+jobs=$(nproc)
 status=0
-ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" --timeout 300 || status=$?
-part "tests (ctest)"
+
+if [ "${CORCA_SKIP_SANITIZE:-0}" = "1" ]; then
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j "$jobs"
+  part "build (build)"
+  ctest --test-dir build --output-on-failure -j "$jobs" --timeout 300 || status=$?
+  part "tests (build)"
+else
+  # The core at -O1, where the unit tests spend their time; io and the tests unoptimised, where
+  # the compile time goes; -g1 gives the sanitizers' reports file and line. The unit tests run as
+  # 8 shards: a start of this binary costs about what an average unit test does.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
+    -DCORCA_CORE_FLAGS=-O1 -DCORCA_SANITIZE=ON -DCORCA_TESTS=unit -DCORCA_UNIT_SHARDS=8 >/dev/null
+  cmake --build build-asan -j "$jobs" --target corca_unit_tests
+  part "build (build-asan: core, io, unit)"
+  # -O1 compiles about as fast as -O0 here and runs the processes several times faster.
+  cmake -S . -B build-ci -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" \
+    "-DCORCA_TESTS=cli;dds;browser;layers" >/dev/null
+  cmake --build build-ci -j "$jobs"
+  part "build (build-ci: programs, tests)"
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 300 || status=$?
+  part "tests (build-asan: unit)"
+  ctest --test-dir build-ci --output-on-failure -j "$jobs" --timeout 300 || status=$?
+  part "tests (build-ci: cli, dds, browser)"
+fi
 printf 'test.sh: %-34s %4d s\n' "total" $((SECONDS - start))
 exit "$status"

@@ -1,5 +1,16 @@
 include(GoogleTest)
 
+# The sets of tests this build builds and registers. CI (scripts/test.sh) runs the unit tests in
+# a build with the sanitizers and the tests that start the programs (cli, dds, browser, layers)
+# in one without them; every other build has all of them. A test binary of a set left out is
+# still a target (the layers stay whole), but not built by default nor registered.
+set(CORCA_TESTS "unit;cli;dds;browser;layers" CACHE STRING "Test sets to build and register")
+function(corca_test_set target set)
+  if(NOT "${set}" IN_LIST CORCA_TESTS)
+    set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endfunction()
+
 # Fast DDS 2.9 frees a reader it allocated as a larger type (RTPSReader's destructor), which
 # AddressSanitizer reports as a new-delete type mismatch in every process that leaves a domain:
 # that one check is off for the tests that start DDS processes, every other one stays on.
@@ -22,7 +33,23 @@ if(CORCA_CORE_FLAGS)
                               PROPERTIES COMPILE_OPTIONS "${CORCA_CORE_FLAGS}")
 endif()
 target_compile_definitions(corca_unit_tests PRIVATE CORCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(corca_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+corca_test_set(corca_unit_tests unit)
+# CORCA_UNIT_SHARDS > 0 registers the unit tests as that many ctest tests (GoogleTest's shards)
+# instead of one per test: each start of the sanitizer build's binary costs about as much as the
+# average unit test itself, so CI runs few processes; every unit test runs either way.
+set(CORCA_UNIT_SHARDS 0 CACHE STRING "Register the unit tests as this many shards (0: one per test)")
+if("unit" IN_LIST CORCA_TESTS AND CORCA_UNIT_SHARDS GREATER 0)
+  foreach(shard RANGE 1 ${CORCA_UNIT_SHARDS})
+    math(EXPR index "${shard} - 1")
+    set(test unit.shard-${shard}-of-${CORCA_UNIT_SHARDS})
+    add_test(NAME ${test} COMMAND corca_unit_tests)
+    set_tests_properties(
+      ${test} PROPERTIES LABELS unit ENVIRONMENT
+                         "GTEST_TOTAL_SHARDS=${CORCA_UNIT_SHARDS};GTEST_SHARD_INDEX=${index}")
+  endforeach()
+elseif("unit" IN_LIST CORCA_TESTS)
+  gtest_discover_tests(corca_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endif()
 
 # Command-line tests run the real `corca` binary on real (and deliberately broken) files.
 file(GLOB CORCA_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
@@ -35,8 +62,11 @@ if(CORCA_CLI_TESTS)
                                                      CORCA_BIN="$<TARGET_FILE:corca>")
   add_dependencies(corca_cli_tests corca)
   # `corca launch` and `sweep --runtime dds` start DDS processes: see CORCA_DDS_TEST_ENV above.
-  gtest_discover_tests(corca_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
-                                                                       ${CORCA_DDS_TEST_ENV})
+  corca_test_set(corca_cli_tests cli)
+  if("cli" IN_LIST CORCA_TESTS)
+    gtest_discover_tests(corca_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
+                                                                         ${CORCA_DDS_TEST_ENV})
+  endif()
 endif()
 
 # DDS topic types: the generated code builds and carries the core's values exactly.
@@ -45,7 +75,10 @@ if(CORCA_DDS_TESTS)
   add_executable(corca_dds_tests ${CORCA_DDS_TESTS})
   target_link_libraries(corca_dds_tests PRIVATE corca_idl GTest::gtest_main)
   corca_layer(dds_tests TARGET corca_dds_tests SOURCES tests/dds)
-  gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
+  corca_test_set(corca_dds_tests dds)
+  if("dds" IN_LIST CORCA_TESTS)
+    gtest_discover_tests(corca_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds)
+  endif()
 endif()
 
 # DDS integration: the real coordinator, sim host and agent processes over Fast DDS (launch
@@ -67,24 +100,31 @@ if(CORCA_DDS_INTEGRATION_TESTS)
             CORCA_COORDINATOR_BIN="$<TARGET_FILE:corca-coordinator>")
   add_dependencies(corca_dds_integration_tests corca corca-agent corca-simhost corca-coordinator)
   # COST: started first, so that these long runs are not what the suite ends waiting for.
-  gtest_discover_tests(corca_dds_integration_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS dds TIMEOUT 150 COST 30 ${CORCA_DDS_TEST_ENV})
+  corca_test_set(corca_dds_integration_tests dds)
+  if("dds" IN_LIST CORCA_TESTS)
+    gtest_discover_tests(corca_dds_integration_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS dds TIMEOUT 150 COST 30 ${CORCA_DDS_TEST_ENV})
+  endif()
 endif()
 
 # The replay viewer in a real headless browser: Debian's chromium driven by puppeteer-core
 # (tests/browser, installed by scripts/setup.sh). Fails, never skips, when either is missing.
-add_test(NAME browser.replay
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_replay_test.sh $<TARGET_FILE:corca>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
-set_tests_properties(browser.replay PROPERTIES LABELS browser TIMEOUT 180)
+if("browser" IN_LIST CORCA_TESTS)
+  add_test(NAME browser.replay
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_replay_test.sh $<TARGET_FILE:corca>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+  set_tests_properties(browser.replay PROPERTIES LABELS browser TIMEOUT 180)
+endif()
 
 # The layers (cmake/CorcaLayers.cmake): every #include of the tree points down the declared
 # graph, and the checker itself fails on an include that points up or sideways.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME layers.includes
-         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --layers
-                 ${CMAKE_BINARY_DIR}/layers.json --root ${PROJECT_SOURCE_DIR})
-add_test(NAME layers.checker_self_test
-         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)
-set_tests_properties(layers.includes layers.checker_self_test PROPERTIES LABELS layers)
-add_subdirectory(layers)
+if("layers" IN_LIST CORCA_TESTS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME layers.includes
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --layers
+                   ${CMAKE_BINARY_DIR}/layers.json --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME layers.checker_self_test
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)
+  set_tests_properties(layers.includes layers.checker_self_test PROPERTIES LABELS layers)
+  add_subdirectory(layers)
+endif()

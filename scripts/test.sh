@@ -6,6 +6,7 @@
 #   build-ci/    no sanitizers, -O1: the programs and the tests that start them (command line,
 #                DDS processes on real Fast DDS, the replay page in a browser) and the layer
 #                checks. Under the sanitizers these processes took four times the CPU.
+# Its tests run while build-asan compiles; "build (build-asan)" is the time both took together.
 # Prints the time of each part.
 # CORCA_SKIP_SANITIZE=1 runs every test on the Release build in build/ instead.
 set -euo pipefail
@@ -34,22 +35,41 @@ if [ "${CORCA_SKIP_SANITIZE:-0}" = "1" ]; then
   ctest --test-dir build --output-on-failure -j "$jobs" --timeout 300 || status=$?
   part "tests (build)"
 else
-  # The core at -O1, where the unit tests spend their time; io and the tests unoptimised, where
-  # the compile time goes; -g1 gives the sanitizers' reports file and line. The unit tests run as
-  # 8 shards: a start of this binary costs about what an average unit test does.
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
-    -DCORCA_CORE_FLAGS=-O1 -DCORCA_SANITIZE=ON -DCORCA_TESTS=unit -DCORCA_UNIT_SHARDS=8 >/dev/null
-  cmake --build build-asan -j "$jobs" --target corca_unit_tests
-  part "build (build-asan: core, io, unit)"
+  # build-ci first: its tests then run while build-asan compiles (niced), so that the DDS tests'
+  # waits for processes and timeouts are spent compiling. The unit tests run last.
   # -O1 compiles about as fast as -O0 here and runs the processes several times faster.
   cmake -S . -B build-ci -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" \
     "-DCORCA_TESTS=cli;dds;browser;layers" >/dev/null
   cmake --build build-ci -j "$jobs"
   part "build (build-ci: programs, tests)"
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 300 || status=$?
+  # The build-ci tests in the background, their output and their own time kept for the end.
+  (
+    begin=$SECONDS
+    rc=0
+    ctest --test-dir build-ci --output-on-failure -j "$jobs" --timeout 300 >build-ci/ctest.log 2>&1 ||
+      rc=$?
+    echo $((SECONDS - begin)) >build-ci/ctest.seconds
+    exit "$rc"
+  ) &
+  tests=$!
+  # The core at -O1, where the unit tests spend their time; io and the tests unoptimised, where
+  # the compile time goes; -g1 gives the sanitizers' reports file and line. The unit tests run as
+  # 8 shards: a start of this binary costs about what an average unit test does.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
+    -DCORCA_CORE_FLAGS=-O1 -DCORCA_SANITIZE=ON -DCORCA_TESTS=unit -DCORCA_UNIT_SHARDS=8 >/dev/null
+  built=0
+  nice cmake --build build-asan -j "$jobs" --target corca_unit_tests || built=$?
+  part "build (build-asan: core, io, unit)"
+  wait "$tests" || status=$?
+  cat build-ci/ctest.log
+  part "(then waiting for the build-ci tests)"
+  printf 'test.sh: %-34s %4d s\n' "tests (build-ci, beside build-asan)" "$(cat build-ci/ctest.seconds)"
+  if [ "$built" = 0 ]; then
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 300 || status=$?
+  else
+    status=$built
+  fi
   part "tests (build-asan: unit)"
-  ctest --test-dir build-ci --output-on-failure -j "$jobs" --timeout 300 || status=$?
-  part "tests (build-ci: cli, dds, browser)"
 fi
 printf 'test.sh: %-34s %4d s\n' "total" $((SECONDS - start))
 exit "$status"

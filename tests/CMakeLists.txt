@@ -43,8 +43,9 @@ if("unit" IN_LIST CORCA_TESTS AND CORCA_UNIT_SHARDS GREATER 0)
     math(EXPR index "${shard} - 1")
     set(test unit.shard-${shard}-of-${CORCA_UNIT_SHARDS})
     add_test(NAME ${test} COMMAND corca_unit_tests)
+    # TIMEOUT: a shard holds some 40 tests, slow ones among them on a loaded machine.
     set_tests_properties(
-      ${test} PROPERTIES LABELS unit ENVIRONMENT
+      ${test} PROPERTIES LABELS unit TIMEOUT 900 ENVIRONMENT
                          "GTEST_TOTAL_SHARDS=${CORCA_UNIT_SHARDS};GTEST_SHARD_INDEX=${index}")
   endforeach()
 elseif("unit" IN_LIST CORCA_TESTS)

@@ -31,6 +31,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -Werror -ffp-contract=off -fno-fast
 # unoptimised but the core (-O1 here): the tests spend their time in the core, and the compile
 # time goes to the layers above it (CLI11, Protobuf, Fast DDS and GoogleTest headers).
 set(CORCA_CORE_FLAGS "" CACHE STRING "Extra compile flags for the modules of common/ only")
+option(CORCA_CORE_PCH "One precompiled header of standard headers for common/ (CI's trees)" OFF)
 if(CORCA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

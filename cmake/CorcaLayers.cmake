@@ -58,6 +58,26 @@ function(corca_layer name)
   set_property(GLOBAL PROPERTY CORCA_LAYER_OF_${ARG_TARGET} ${name})
 endfunction()
 
+# With CORCA_CORE_PCH, the modules of common/ share one precompiled header of the standard
+# headers they include most, built by the first module with sources: parsing those headers is
+# most of each core file's compile time, and CI (scripts/test.sh) compiles the core twice. It
+# only adds headers ahead of each file, so a file that lacks one of its includes compiles there
+# but still fails in every build without it.
+function(corca_core_pch target)
+  if(NOT CORCA_CORE_PCH)
+    return()
+  endif()
+  get_property(first GLOBAL PROPERTY CORCA_CORE_PCH_TARGET)
+  if(first)
+    target_precompile_headers(${target} REUSE_FROM ${first})
+  else()
+    target_precompile_headers(
+      ${target} PRIVATE <algorithm> <array> <cmath> <cstddef> <cstdint> <deque> <limits> <map>
+      <optional> <set> <span> <sstream> <stdexcept> <string> <unordered_map> <utility> <vector>)
+    set_property(GLOBAL PROPERTY CORCA_CORE_PCH_TARGET ${target})
+  endif()
+endfunction()
+
 # corca_module(<name> [PUBLIC <dep>...] [PRIVATE <dep>...])
 #   One module of common/: the library corca_<name> from common/<name>/*.cpp, or an INTERFACE
 #   library when the folder has headers only. A dependency is another module's name or an
@@ -70,6 +90,7 @@ function(corca_module name)
   if(sources)
     add_library(${target} STATIC ${sources})
     target_compile_options(${target} PRIVATE ${CORCA_CORE_FLAGS})
+    corca_core_pch(${target})
     set(public PUBLIC)
   else()
     if(ARG_PRIVATE)

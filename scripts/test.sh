@@ -38,8 +38,10 @@ else
   # build-ci first: its tests then run while build-asan compiles (niced), so that the DDS tests'
   # waits for processes and timeouts are spent compiling. The unit tests run last.
   # -O1 compiles about as fast as -O0 here and runs the processes several times faster.
+  # The core's files share one precompiled header of standard headers in both trees
+  # (CORCA_CORE_PCH): parsing them was most of their compile time.
   cmake -S . -B build-ci -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" \
-    "-DCORCA_TESTS=cli;dds;browser;layers" >/dev/null
+    "-DCORCA_TESTS=cli;dds;browser;layers" -DCORCA_CORE_PCH=ON >/dev/null
   cmake --build build-ci -j "$jobs"
   part "build (build-ci: programs, tests)"
   # The build-ci tests in the background, their output and their own time kept for the end.
@@ -56,7 +58,8 @@ else
   # the compile time goes; -g1 gives the sanitizers' reports file and line. The unit tests run as
   # 8 shards: a start of this binary costs about what an average unit test does.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
-    -DCORCA_CORE_FLAGS=-O1 -DCORCA_SANITIZE=ON -DCORCA_TESTS=unit -DCORCA_UNIT_SHARDS=8 >/dev/null
+    -DCORCA_CORE_FLAGS=-O1 -DCORCA_SANITIZE=ON -DCORCA_TESTS=unit -DCORCA_UNIT_SHARDS=8 \
+    -DCORCA_CORE_PCH=ON >/dev/null
   built=0
   nice cmake --build build-asan -j "$jobs" --target corca_unit_tests || built=$?
   part "build (build-asan: core, io, unit)"

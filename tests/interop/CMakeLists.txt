@@ -28,7 +28,12 @@ set_tests_properties(interop.bad_namespace interop.bad_odom_origin interop.bad_f
 find_package(CycloneDDS QUIET)
 find_program(CORCA_IDLC idlc)
 if(NOT CycloneDDS_FOUND OR NOT CORCA_IDLC)
-  message(STATUS "Cyclone DDS not found: no interop.cyclone test (scripts/setup.sh installs it)")
+  # The interop test fails, never skips, where Cyclone is missing: a suite that passed without
+  # it would claim an interoperation nobody checked.
+  message(WARNING "Cyclone DDS not found: interop.cyclone will fail (scripts/setup.sh installs it)")
+  add_test(NAME interop.cyclone
+           COMMAND sh -c "echo 'Cyclone DDS (cyclonedds-dev, cyclonedds-tools) is not installed: run scripts/setup.sh' >&2; exit 1")
+  set_tests_properties(interop.cyclone PROPERTIES LABELS dds)
   return()
 endif()
 

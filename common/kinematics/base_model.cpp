@@ -23,8 +23,9 @@ std::optional<BaseKind> parseBaseKind(std::string_view name) {
 }
 
 std::string baseKindNames() {
-  return std::string(baseKindName(BaseKind::kHolonomic)) + ", " +
-         baseKindName(BaseKind::kDifferential);
+  std::string names = baseKindName(BaseKind::kHolonomic);
+  names.append(", ").append(baseKindName(BaseKind::kDifferential));
+  return names;
 }
 
 std::string unknownBaseKind(std::string_view name) {

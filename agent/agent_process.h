@@ -31,7 +31,10 @@ struct AgentOptions {
   // pattern with "{id}" replaced by i; the rest of `robot` is the same for every robot.
   std::string robotNamespace = "robot{id}";
   std::string base = "holonomic";  // the robots' base: holonomic or diff-drive
-  double actuationDelay = 0.02;    // s from a command to the base acting on it
+  // Where each robot's odometry frame lies in the map: "" (the map's own origin), "start" (the
+  // robot's start: odometry that begins at zero when it is switched on), or "x,y,yaw".
+  std::string odomOrigin;
+  double actuationDelay = 0.02;  // s from a command to the base acting on it
   dds::RobotInterfaceOptions robot;
 };
 

@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "agent/agent_process.h"
+#include "common/robot/frames.h"
 #include "common/robot/ros_names.h"
 #include "dds/process_main.h"
 
@@ -52,6 +53,9 @@ int main(int argc, char** argv) {
   app.add_option("--robot-ns", options.robotNamespace,
                  "With --clock wall: each robot's ROS 2 namespace, {id} standing for the agent "
                  "(its base listens on rt/<ns>/cmd_vel and reports rt/<ns>/odom)");
+  app.add_option("--odom-origin", options.odomOrigin,
+                 "With --clock wall: each robot's odometry origin in the map: start (its start "
+                 "pose: odometry that begins at zero) or x,y,yaw (default: the map's origin)");
   app.add_option("--base", options.base,
                  "With --clock wall: the robots' base, holonomic or diff-drive (docs/realtime.md)")
       ->check(CLI::IsMember({"holonomic", "diff-drive"}));
@@ -66,6 +70,9 @@ int main(int argc, char** argv) {
             corca::robot::robotNamespace(options.robotNamespace, 0));
         !ns.ok())
       throw CLI::ValidationError("--robot-ns", ns.error);
+    if (std::string error; !options.odomOrigin.empty() && options.odomOrigin != "start" &&
+                           !corca::robot::parseFrameMap(options.odomOrigin, error))
+      throw CLI::ValidationError("--odom-origin", error);
     if (idFlag->count() == 0 && idsFlag->count() == 0) throw CLI::RequiredError("--id or --ids");
     if (idsFlag->count() > 0 && !parseRange(ids, options.first, options.count))
       throw CLI::ValidationError("--ids", "expected A-B with 0 <= A <= B, got '" + ids + "'");

@@ -23,6 +23,7 @@
 #include "common/kinematics/velocity_tracker.h"
 #include "common/realtime/cycle_schedule.h"
 #include "common/realtime/neighbour_memory.h"
+#include "common/robot/frames.h"
 #include "common/robot/pose_filter.h"
 #include "common/robot/pose_log.h"
 #include "common/robot/ros_names.h"
@@ -99,6 +100,7 @@ class WallAgent {
     for (std::int32_t id = options_.first; id < options_.first + options_.count; ++id) {
       dds::RobotInterfaceOptions link = options_.robot;
       link.ns = robot::robotNamespace(options_.robotNamespace, id);
+      link.odom_to_map = odomOrigin(fleet_.tasks[static_cast<std::size_t>(id)].start);
       robots_.push_back(std::make_unique<dds::RobotLink>(participant_.domainParticipant(), link));
       poseFilters_.emplace_back(hygiene);
     }
@@ -122,6 +124,14 @@ class WallAgent {
     return b;
   }
   std::string name() const { return blockName(options_.first, options_.count); }
+
+  // Where a robot starting at `start` has its odometry frame (--odom-origin; checked by main).
+  robot::FrameMap odomOrigin(const Vec2& start) const {
+    if (options_.odomOrigin == "start") return robot::FrameMap{{start.x(), start.y(), 0.0}};
+    std::string error;
+    if (options_.odomOrigin.empty()) return robot::FrameMap{};
+    return robot::parseFrameMap(options_.odomOrigin, error).value_or(robot::FrameMap{});
+  }
 
   // The world's first frame says when cycle 0 is, on the system clock; the loop runs on the
   // steady clock from the moment that corresponds to.

@@ -44,6 +44,11 @@ int main(int argc, char** argv) {
   app.add_option("--base", options.base,
                  "With --clock wall: the robots' base, holonomic or diff-drive")
       ->check(CLI::IsMember({"holonomic", "diff-drive"}));
+  app.add_option("--external-bases", options.externalBases,
+                 "With --clock wall: agents whose base another program plays; the world only "
+                 "watches their odometry (origin at their start)")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--robot-ns", options.robotNamespace,
                  "With --clock wall: each robot's ROS 2 namespace, {id} standing for the agent");
   corca::dds::addProcessFlags(app, options.process);

@@ -7,7 +7,9 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "dds/bus_flags.h"
 
@@ -24,13 +26,16 @@ struct SimHostOptions {
   // wall: the real-time world of a wall-clock fleet (simhost/wall_world.cpp, docs/realtime.md)
   // instead of the lock-step clock. Its bases and referee:
   std::string clock = "lockstep";
-  double worldHz = 100.0;                    // integration steps per second of run time
-  double actuationDelay = 0.02;              // s from a command's arrival to its effect
-  double maxAcceleration = 2.0;              // m/s^2
-  double poseNoise = 0.01;                   // m, standard deviation of each published coordinate
-  double commandTimeout = 0.5;               // s without a command after which a base stops
-  double makespanFactor = 3.0;               // stop at this times the lock-step makespan (0: never)
-  std::string base = "holonomic";            // the robots' base: holonomic or diff-drive
+  double worldHz = 100.0;          // integration steps per second of run time
+  double actuationDelay = 0.02;    // s from a command's arrival to its effect
+  double maxAcceleration = 2.0;    // m/s^2
+  double poseNoise = 0.01;         // m, standard deviation of each published coordinate
+  double commandTimeout = 0.5;     // s without a command after which a base stops
+  double makespanFactor = 3.0;     // stop at this times the lock-step makespan (0: never)
+  std::string base = "holonomic";  // the robots' base: holonomic or diff-drive
+  // Robots whose base another program plays (a real robot, the Cyclone DDS base): the world
+  // only watches their odometry (its origin at their start) for the referee.
+  std::vector<std::int32_t> externalBases;
   std::string robotNamespace = "robot{id}";  // each robot's ROS 2 namespace ({id}: its agent)
 };
 

@@ -32,6 +32,7 @@
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
 #include "dds/ready_roster.h"
+#include "dds/robot_link.h"
 #include "dds/take.h"
 #include "io/map_files.h"
 #include "io/record_io.h"
@@ -89,10 +90,26 @@ class WallWorld {
       previous_.push_back(fleet_.tasks[i].start);
       dds::RobotInterfaceOptions link;
       link.ns = robot::robotNamespace(options_.robotNamespace, static_cast<std::int32_t>(i));
-      bases_.push_back(std::make_unique<dds::BaseLink>(participant_.domainParticipant(), link));
+      const bool external = std::find(options_.externalBases.begin(), options_.externalBases.end(),
+                                      static_cast<std::int32_t>(i)) != options_.externalBases.end();
+      if (external) {
+        const Vec2& start = fleet_.tasks[i].start;
+        link.odom_to_map = robot::FrameMap{{start.x(), start.y(), 0.0}};
+        watched_.push_back(
+            std::make_unique<dds::RobotLink>(participant_.domainParticipant(), link));
+        bases_.push_back(nullptr);
+      } else {
+        watched_.push_back(nullptr);
+        bases_.push_back(std::make_unique<dds::BaseLink>(participant_.domainParticipant(), link));
+      }
     }
+    for (std::int32_t id : options_.externalBases)
+      if (static_cast<std::size_t>(id) >= agents_)
+        throw std::runtime_error("--external-bases: agent " + std::to_string(id) +
+                                 " is not in the plan (" + std::to_string(agents_) + " agents)");
     tokens_.assign(agents_, std::nullopt);
     states_.assign(agents_, AgentState{});
+    externalPose_.assign(agents_, std::nullopt);
     noise_.positionSigma = options_.poseNoise;
     noise_.headingSigma = options_.poseNoise;
     noise_.seed = params.seed;
@@ -192,6 +209,14 @@ class WallWorld {
   void takeCommands() {
     const double now = runNow();
     for (std::size_t i = 0; i < agents_; ++i) {
+      if (watched_[i]) {
+        // Played elsewhere: where it says it is, is where the referee sees it.
+        for (const dds::RobotPose& p : watched_[i]->poll(now)) {
+          if (std::isfinite(p.pose.pose.x) && std::isfinite(p.pose.pose.y))
+            externalPose_[i] = Vec2(p.pose.pose.x, p.pose.pose.y);
+        }
+        continue;
+      }
       for (const dds::BaseCommand& c : bases_[i]->poll(now)) {
         if (!std::isfinite(c.vx) || !std::isfinite(c.vy)) {
           if (badCommands_++ == 0)
@@ -235,7 +260,9 @@ class WallWorld {
   // two centres, and pairs that came within the true diameter (closest approach, so a contact
   // between two integration steps is seen).
   void integrate(double t, double h) {
-    for (Body& b : bodies_) {
+    for (std::size_t i = 0; i < agents_; ++i) {
+      if (watched_[i]) continue;
+      Body& b = bodies_[i];
       // A base stops when its agent has gone quiet (a watchdog on the command stream).
       if (!b.stopped && t - b.lastCommand > options_.commandTimeout) {
         b.base.command(std::max(t - h, b.lastCommand), corca::BaseCommand{});
@@ -247,9 +274,9 @@ class WallWorld {
     const double near = diameter + 2.0 * fleet_.world->params.maxSpeed * h + 1.0;
     std::vector<std::uint64_t> touching;
     for (std::size_t i = 0; i < agents_; ++i) {
-      const Vec2& a1 = bodies_[i].base.pose().position;
+      const Vec2 a1 = positionOf(i);
       for (std::size_t j = i + 1; j < agents_; ++j) {
-        const Vec2& b1 = bodies_[j].base.pose().position;
+        const Vec2 b1 = positionOf(j);
         if (std::abs(a1.x() - b1.x()) > near || std::abs(a1.y() - b1.y()) > near) continue;
         const Approach a = closestApproach(previous_[i], a1, previous_[j], b1, h);
         minSeparation_ = std::min(minSeparation_, a.distance);
@@ -260,7 +287,14 @@ class WallWorld {
     for (std::uint64_t pair : touching)
       if (!std::binary_search(touchingBefore_.begin(), touchingBefore_.end(), pair)) ++contacts_;
     touchingBefore_ = std::move(touching);
-    for (std::size_t i = 0; i < agents_; ++i) previous_[i] = bodies_[i].base.pose().position;
+    for (std::size_t i = 0; i < agents_; ++i) previous_[i] = positionOf(i);
+  }
+
+  // Where robot i truly is: its body, or for a base played elsewhere what it reported last
+  // (its start before the first report).
+  Vec2 positionOf(std::size_t i) const {
+    if (!watched_[i]) return bodies_[i].base.pose().position;
+    return externalPose_[i].value_or(fleet_.tasks[i].start);
   }
 
   // The poses every agent reads its own from (with noise that does not accumulate), the run's
@@ -268,6 +302,7 @@ class WallWorld {
   void publishFrame(double t) {
     const double stamp = 1e-9 * static_cast<double>(startNs_) + t / options_.speed;
     for (std::size_t i = 0; i < agents_; ++i) {
+      if (!bases_[i]) continue;  // another program publishes its pose
       const BaseBody& b = bodies_[i].base;
       const Pose2 seen =
           publishedPose(noise_, static_cast<std::uint32_t>(i), poseFrames_, b.pose());
@@ -295,8 +330,8 @@ class WallWorld {
   void observe(std::int64_t cycle) {
     std::vector<Vec2> positions(agents_), velocities(agents_);
     for (std::size_t i = 0; i < agents_; ++i) {
-      positions[i] = bodies_[i].base.pose().position;
-      velocities[i] = bodies_[i].base.worldVelocity();
+      positions[i] = positionOf(i);
+      velocities[i] = watched_[i] ? states_[i].velocity : bodies_[i].base.worldVelocity();
     }
     monitor_->observe(cycle, positions, velocities);
     std::map<std::int32_t, int> inside;  // corridor -> direction bits
@@ -391,7 +426,9 @@ class WallWorld {
   std::vector<membership::HostedBlock> blocks_;
   std::optional<RunMonitor> monitor_;
   std::vector<Body> bodies_;
-  std::vector<std::unique_ptr<dds::BaseLink>> bases_;  // per robot, its ROS 2 interface
+  std::vector<std::unique_ptr<dds::BaseLink>> bases_;     // per robot played here, its interface
+  std::vector<std::unique_ptr<dds::RobotLink>> watched_;  // per robot played elsewhere
+  std::vector<std::optional<Vec2>> externalPose_;
   std::vector<AgentState> states_;                     // newest from each agent
   std::vector<std::optional<CorridorToken>> tokens_;   // and its token
   std::map<std::int32_t, LoopStats> loopStats_;        // newest per process

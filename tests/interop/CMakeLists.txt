@@ -67,3 +67,11 @@ add_test(NAME interop.cyclone
                  $<TARGET_FILE:corca-cyclone-base> $<TARGET_FILE:corca-ros-interop-check> 142)
 # The check is a Fast DDS process: see CORCA_DDS_TEST_ENV in tests/CMakeLists.txt.
 set_tests_properties(interop.cyclone PROPERTIES LABELS dds TIMEOUT 120 ${CORCA_DDS_TEST_ENV})
+
+# The same base inside a wall-clock fleet: two robots swap places at 1x, one played by
+# corca-cyclone-base, the other by the real-time world; solved without contact.
+add_test(NAME interop.wall_fleet_cyclone
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_wall_fleet_cyclone.sh
+                 $<TARGET_FILE_DIR:corca-agent> ${PROJECT_SOURCE_DIR} 144)
+set_tests_properties(interop.wall_fleet_cyclone PROPERTIES LABELS dds TIMEOUT 150
+                                                          ${CORCA_DDS_TEST_ENV})

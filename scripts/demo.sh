@@ -5,8 +5,7 @@
 # robot its own process (about four times slower on two cores: the robots at the gap all hear
 # each other). For comparison it runs plain ORCA* and C-ORCA* again
 # in-process; the C-ORCA* results must match the DDS run exactly. Then the same robots on the
-# wall clock (docs/realtime.md), one agent process per robot. Writes results, records, pictures
-# and replay pages to out/demo/.
+# wall clock (docs/realtime.md). Writes results, records, pictures and replay pages to out/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -32,10 +31,14 @@ same = all(dds[k] == local[k] for k in ("steps", "flowtime", "arrivals", "collis
 print("== the DDS run and the in-process run of C-ORCA* agree:", "yes" if same else "NO")
 PY
 
-echo "== C-ORCA* on the wall clock: 40 robots, one agent process each, on their own loops against"
+# Five times faster than real time, every agent process cycles at 50 Hz: 40 such processes are
+# more than two cores carry, so the demo hosts 4 robots per process. At --speed 1,
+# --agents-per-process 1 gives each robot its own process (docs/realtime.md has the CPU cost).
+echo "== C-ORCA* on the wall clock: 40 robots in 10 agent processes, each on its own loop against"
 echo "   a real-time world (bases over ROS 2 topics, 20 ms actuation delay, pose noise), 5x real time"
 ./build/bin/corca launch "${INSTANCE[@]}" --algo corca --domain 43 --clock wall --speed 5 \
-  --record out/demo/gap-wall.rec --picture out/demo/gap-wall.png --result out/demo/gap-wall.json
+  --agents-per-process 4 --record out/demo/gap-wall.rec --picture out/demo/gap-wall.png \
+  --result out/demo/gap-wall.json
 
 echo "results: out/demo/gap-{corca,orca,wall}.json  pictures: out/demo/gap-{corca,orca,wall}.png"
 echo "any step of a run: ./build/bin/corca replay out/demo/gap-corca.rec --frame 1500 -o frame.png"

@@ -175,7 +175,9 @@ class WallAgent {
       takeTicks();
       if (tick_ && tick_->stop()) {
         spdlog::info("{}: run over ({})", name(), tick_->stop_reason());
-        publish(k, true);
+        publish(k, true,
+                memory_->view(static_cast<double>(k) * fleet_.world->params.dt, options_.first,
+                              options_.count));
         statesWriter_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
         if (dds::canLeaveNow(options_.process.bus.transport)) dds::leaveNow(0);
         return 0;
@@ -239,7 +241,7 @@ class WallAgent {
     }
     block_->command(commands_);
     commandBases(now);
-    publish(k, false);
+    publish(k, false, view);
   }
 
   // Every state addressed to this block, and the beacons, into the neighbour memory; tokens by
@@ -333,13 +335,14 @@ class WallAgent {
     }
   }
 
-  void publish(std::int64_t k, bool last) {
+  // `view`: the neighbour memory's view of cycle k (what the decisions used).
+  void publish(std::int64_t k, bool last, const std::vector<AgentState>& view) {
     const Params& params = fleet_.world->params;
     // Where everyone may be: hosted agents exactly, the others as the memory has them.
     std::vector<double> slack(known_.size(), 0.0);
     const double now = static_cast<double>(k) * params.dt;
     for (std::size_t j = 0; j < known_.size(); ++j) slack[j] = params.maxSpeed * now;
-    for (const AgentState& s : memory_->view(now, options_.first, options_.count)) {
+    for (const AgentState& s : view) {
       const auto j = static_cast<std::size_t>(s.id);
       known_[j] = s.position;
       slack[j] = s.uncertainty;

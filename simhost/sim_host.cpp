@@ -244,7 +244,7 @@ class SimHost {
         if (t.agent() >= 0 && static_cast<std::size_t>(t.agent()) < agents_)
           tokens_[static_cast<std::size_t>(t.agent())] = dds::fromIdl(t);
     }
-    countConflicts(inbox_[step]);
+    countConflicts(step);
     return std::nullopt;
   }
 
@@ -273,19 +273,16 @@ class SimHost {
     return b;
   }
 
-  // The protocol's guarantee, checked across processes: never both directions inside.
-  void countConflicts(const std::map<std::int32_t, idl::StateBundle>& bundles) {
-    std::map<std::int32_t, int> inside;  // corridor -> direction bits
-    for (const auto& [first, bundle] : bundles)
-      for (const idl::CorridorToken& t : bundle.tokens())
-        if (t.status() == static_cast<std::uint8_t>(TokenStatus::kEntered))
-          inside[t.corridor()] |= 1 << (t.direction() & 1);
-    for (const auto& [corridor, bits] : inside) {
-      if (bits == 3) {
-        ++corridorConflicts_;
-        spdlog::error("corridor {} entered from both sides", corridor);
-      }
-    }
+  // The protocol's guarantee, checked across processes with the in-process engine's rule:
+  // never both directions inside one corridor.
+  void countConflicts(std::int64_t step) {
+    std::vector<CorridorToken> held;
+    for (const auto& t : tokens_)
+      if (t) held.push_back(*t);
+    const std::int64_t before = monitor_->corridorConflicts();
+    monitor_->observeTokens(held);
+    if (monitor_->corridorConflicts() > before)
+      spdlog::error("step {}: a corridor entered from both sides", step);
   }
 
   void publishTick(std::int64_t step, bool stop, const std::string& reason) {
@@ -364,7 +361,6 @@ class SimHost {
           static_cast<std::int32_t>(failed + static_cast<std::int64_t>(timedOut_.size())));
     }
     result.set_startup_s(startupSeconds_);
-    result.set_corridor_conflicts(corridorConflicts_);
     for (std::int32_t id : membership_->lost()) result.add_lost_agents(id);
     for (std::int32_t id : membership_->rejoined()) result.add_rejoined_agents(id);
     if (abort) {
@@ -411,7 +407,6 @@ class SimHost {
   std::vector<PeerEvent> peerEvents_;  // from Fast DDS's thread, not yet fed
   // The latest bundle per block from a participant that does not host it (yet).
   std::map<std::int32_t, idl::StateBundle> strangers_;
-  std::int32_t corridorConflicts_ = 0;
   Clock::time_point processStart_ = Clock::now();
   double startupSeconds_ = 0.0;
 };

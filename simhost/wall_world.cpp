@@ -334,15 +334,13 @@ class WallWorld {
       velocities[i] = watched_[i] ? states_[i].velocity : bodies_[i].base.worldVelocity();
     }
     monitor_->observe(cycle, positions, velocities);
-    std::map<std::int32_t, int> inside;  // corridor -> direction bits
+    std::vector<CorridorToken> held;
     for (const auto& t : tokens_)
-      if (t && t->status == TokenStatus::kEntered) inside[t->corridor] |= 1 << (t->direction & 1);
-    for (const auto& [corridor, bits] : inside) {
-      if (bits == 3) {
-        ++corridorConflicts_;
-        spdlog::error("corridor {} entered from both sides", corridor);
-      }
-    }
+      if (t) held.push_back(*t);
+    const std::int64_t before = monitor_->corridorConflicts();
+    monitor_->observeTokens(held);
+    if (monitor_->corridorConflicts() > before)
+      spdlog::error("cycle {}: a corridor entered from both sides", cycle);
     if (record_) {
       encoder_.noteContacts(*monitor_);
       if (cycle % options_.recordEvery == 0 || monitor_->finished()) {
@@ -381,7 +379,6 @@ class WallWorld {
     result.set_step_ms_mean(cycle > 0 ? 1e3 * wall / static_cast<double>(cycle) : 0.0);
     result.set_processes(static_cast<std::int32_t>(blocks_.size()));
     result.set_startup_s(startupSeconds_);
-    result.set_corridor_conflicts(corridorConflicts_);
     if (!cut.empty()) {
       result.set_stop_reason(cut);
       result.set_success(false);
@@ -449,7 +446,6 @@ class WallWorld {
   double capSeconds_ = 0.0;
   double minSeparation_ = 1e9;
   double worldLag_ = 0.0;  // run s its integration fell behind its clock, at most
-  std::int32_t corridorConflicts_ = 0;
   std::int64_t badCommands_ = 0;
 };
 

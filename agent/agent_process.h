@@ -10,7 +10,7 @@
 #include <string>
 
 #include "dds/bus_flags.h"
-#include "dds/robot_link.h"
+#include "dds/robot_flags.h"
 
 namespace corca::agent {
 
@@ -27,15 +27,14 @@ struct AgentOptions {
   double speed = 1.0;        // wall clock: run time per wall time
   double clockSkew = 0.01;   // s: bound on the offset between any two robots' clocks
   double poseTimeout = 0.5;  // s of run time without a pose after which the agent is blind
-  // The robots' ROS 2 interface (docs/robot-interface.md): the namespace of agent i is this
-  // pattern with "{id}" replaced by i; the rest of `robot` is the same for every robot.
-  std::string robotNamespace = "robot{id}";
+  // The robots' ROS 2 interface (docs/robot-interface.md): the namespace of agent i is the
+  // pattern with "{id}" replaced by i; the rest is the same for every robot.
+  dds::RobotFlags robot;
   std::string base = "holonomic";  // the robots' base: holonomic or diff-drive
   // Where each robot's odometry frame lies in the map: "" (the map's own origin), "start" (the
   // robot's start: odometry that begins at zero when it is switched on), or "x,y,yaw".
   std::string odomOrigin;
   double actuationDelay = 0.02;  // s from a command to the base acting on it
-  dds::RobotInterfaceOptions robot;
 };
 
 // Runs until the sim host says stop (returns 0) or `stop` is set (returns 130). Throws

@@ -7,6 +7,7 @@
 #include "common/robot/frames.h"
 #include "common/robot/ros_names.h"
 #include "dds/process_main.h"
+#include "dds/robot_link.h"
 
 namespace {
 
@@ -50,9 +51,6 @@ int main(int argc, char** argv) {
   app.add_option("--pose-timeout-s", options.poseTimeout,
                  "With --clock wall: run time without a pose after which an agent stops (s)")
       ->check(CLI::Range(0.05, 60.0));
-  app.add_option("--robot-ns", options.robotNamespace,
-                 "With --clock wall: each robot's ROS 2 namespace, {id} standing for the agent "
-                 "(its base listens on rt/<ns>/cmd_vel and reports rt/<ns>/odom)");
   app.add_option("--odom-origin", options.odomOrigin,
                  "With --clock wall: each robot's odometry origin in the map: start (its start "
                  "pose: odometry that begins at zero) or x,y,yaw (default: the map's origin)");
@@ -62,14 +60,19 @@ int main(int argc, char** argv) {
   app.add_option("--actuation-delay-s", options.actuationDelay,
                  "With --clock wall: seconds from a command to the base acting on it")
       ->check(CLI::Range(0.0, 0.09));
+  corca::dds::addRobotFlags(app, options.robot);
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);
-    // The namespace every robot's topics hang from: refused here, naming it, before any DDS.
-    if (const auto ns = corca::robot::normaliseNamespace(
-            corca::robot::robotNamespace(options.robotNamespace, 0));
-        !ns.ok())
-      throw CLI::ValidationError("--robot-ns", ns.error);
+    // The names every robot's topics hang from: refused here, naming them, before any DDS.
+    try {
+      corca::dds::interfaceOf(options.robot, 0);
+    } catch (const corca::dds::BadRobotInterface& e) {
+      throw CLI::ValidationError(e.what());
+    }
+    if (!options.odomOrigin.empty() && options.robot.poseSource == "map_pose")
+      throw CLI::ValidationError("--odom-origin",
+                                 "places odometry; --pose-source map_pose poses are in the map");
     if (std::string error; !options.odomOrigin.empty() && options.odomOrigin != "start" &&
                            !corca::robot::parseFrameMap(options.odomOrigin, error))
       throw CLI::ValidationError("--odom-origin", error);

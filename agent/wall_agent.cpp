@@ -98,9 +98,9 @@ class WallAgent {
     const robot::PoseFilterParams hygiene{params.maxSpeed, kPoseSlack,
                                           options_.poseTimeout / options_.speed, 10};
     for (std::int32_t id = options_.first; id < options_.first + options_.count; ++id) {
-      dds::RobotInterfaceOptions link = options_.robot;
-      link.ns = robot::robotNamespace(options_.robotNamespace, id);
+      dds::RobotInterfaceOptions link = dds::interfaceOf(options_.robot, id);
       link.odom_to_map = odomOrigin(fleet_.tasks[static_cast<std::size_t>(id)].start);
+      spdlog::info("{}: agent {}: {}", name(), id, dds::describeInterface(link));
       robots_.push_back(std::make_unique<dds::RobotLink>(participant_.domainParticipant(), link));
       poseFilters_.emplace_back(hygiene);
     }

@@ -4,13 +4,16 @@
 
 # The flags every DDS process takes, and the options they fill: no Fast DDS, so that `corca
 # launch` passes them on without linking the adapter.
-set(CORCA_DDS_FLAGS_FILES dds/bus_options.h dds/bus_flags.h dds/bus_flags.cpp)
-add_library(corca_dds_flags STATIC ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp)
+set(CORCA_DDS_FLAGS_FILES dds/bus_options.h dds/bus_flags.h dds/bus_flags.cpp dds/robot_flags.h
+                           dds/robot_flags.cpp)
+add_library(corca_dds_flags STATIC ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp
+                                   ${PROJECT_SOURCE_DIR}/dds/robot_flags.cpp)
 target_link_libraries(corca_dds_flags PUBLIC CLI11::CLI11)
 corca_layer(dds_flags TARGET corca_dds_flags SOURCES ${CORCA_DDS_FLAGS_FILES})
 
 file(GLOB CORCA_DDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM CORCA_DDS_SOURCES ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp)
+list(REMOVE_ITEM CORCA_DDS_SOURCES ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp
+     ${PROJECT_SOURCE_DIR}/dds/robot_flags.cpp)
 add_library(corca_dds STATIC ${CORCA_DDS_SOURCES})
 # spdlog is PUBLIC: every DDS process logs through the logger that process_main sets up.
 target_link_libraries(

@@ -66,6 +66,54 @@ RobotTopics resolveTopics(const RobotInterfaceOptions& options) {
   return {robot::ddsTopicName(command.name), robot::ddsTopicName(pose.name)};
 }
 
+RobotInterfaceOptions interfaceOf(const RobotFlags& flags, std::int32_t id) {
+  const auto named = [id](const char* flag, const std::string& pattern) {
+    return std::pair<const char*, std::string>{flag, robot::robotNamespace(pattern, id)};
+  };
+  RobotInterfaceOptions o;
+  const auto [nsFlag, ns] = named("--robot-ns", flags.ns);
+  const robot::NameResult normal = robot::normaliseNamespace(ns);
+  if (!normal.ok()) throw BadRobotInterface(std::string(nsFlag) + ": " + normal.error);
+  o.ns = ns;
+  const auto type = commandTypeOf(flags.commandType);
+  if (!type)
+    throw BadRobotInterface("--cmd-type: '" + flags.commandType +
+                            "' is not twist or twist_stamped");
+  o.command_type = *type;
+  const auto source = poseSourceOf(flags.poseSource);
+  if (!source)
+    throw BadRobotInterface("--pose-source: '" + flags.poseSource + "' is not odom or map_pose");
+  o.pose_source = *source;
+  const auto topic = [&](const char* flag, const std::string& pattern) {
+    const auto [name, value] = named(flag, pattern);
+    if (value.empty()) return value;
+    const robot::NameResult r = robot::resolveTopic(normal.name, value);
+    if (!r.ok()) throw BadRobotInterface(std::string(name) + ": " + r.error);
+    return value;
+  };
+  o.command_topic = topic("--cmd-topic", flags.commandTopic);
+  o.pose_topic = topic("--pose-topic", flags.poseTopic);
+  const auto frame = [&](const char* flag, const std::string& pattern) {
+    const auto [name, value] = named(flag, pattern);
+    return checkedFrame(value, name);
+  };
+  o.base_frame = frame("--base-frame", flags.baseFrame);
+  o.odom_frame = frame("--odom-frame", flags.odomFrame);
+  o.map_frame = frame("--map-frame", flags.mapFrame);
+  return o;
+}
+
+std::string describeInterface(const RobotInterfaceOptions& options) {
+  const RobotTopics topics = resolveTopics(options);
+  const char* command = options.command_type == CommandType::kTwist ? "geometry_msgs/Twist"
+                                                                    : "geometry_msgs/TwistStamped";
+  const char* pose = options.pose_source == PoseSource::kOdometry
+                         ? "nav_msgs/Odometry"
+                         : "geometry_msgs/PoseWithCovarianceStamped";
+  return "commands on " + topics.command + " (" + command + "), pose from " + topics.pose + " (" +
+         pose + ")";
+}
+
 namespace ros_detail {
 
 fdds::Topic* rosTopic(fdds::DomainParticipant* participant, const std::string& name,

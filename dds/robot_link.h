@@ -23,6 +23,7 @@
 
 #include "common/robot/frames.h"
 #include "common/robot/pose_filter.h"
+#include "dds/robot_flags.h"
 
 namespace corca::dds {
 
@@ -58,6 +59,14 @@ struct RobotTopics {
   std::string pose;
 };
 RobotTopics resolveTopics(const RobotInterfaceOptions& options);
+
+// Robot `id`'s interface from the flags (every {id} in a name replaced by `id`), checked
+// as resolveTopics checks it: throws BadRobotInterface naming the flag's value. The odometry
+// origin is left to the caller.
+RobotInterfaceOptions interfaceOf(const RobotFlags& flags, std::int32_t id);
+// For logs: "commands on rt/robot1/cmd_vel (geometry_msgs/Twist), pose from rt/robot1/odom
+// (nav_msgs/Odometry)".
+std::string describeInterface(const RobotInterfaceOptions& options);
 
 // A pose as the robot reported it, on the map frame.
 struct RobotPose {

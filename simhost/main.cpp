@@ -3,6 +3,7 @@
 
 #include "common/robot/ros_names.h"
 #include "dds/process_main.h"
+#include "dds/robot_link.h"
 #include "simhost/sim_host.h"
 
 int main(int argc, char** argv) {
@@ -49,16 +50,16 @@ int main(int argc, char** argv) {
                  "watches their odometry (origin at their start)")
       ->delimiter(',')
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--robot-ns", options.robotNamespace,
-                 "With --clock wall: each robot's ROS 2 namespace, {id} standing for the agent");
+  corca::dds::addRobotFlags(app, options.robot);
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);
-    // The namespace every robot's topics hang from: refused here, naming it, before any DDS.
-    if (const auto ns = corca::robot::normaliseNamespace(
-            corca::robot::robotNamespace(options.robotNamespace, 0));
-        !ns.ok())
-      throw CLI::ValidationError("--robot-ns", ns.error);
+    // The names every robot's topics hang from: refused here, naming them, before any DDS.
+    try {
+      corca::dds::interfaceOf(options.robot, 0);
+    } catch (const corca::dds::BadRobotInterface& e) {
+      throw CLI::ValidationError(e.what());
+    }
     if (app.count("--speed") > 0 && !options.realtime && options.clock != "wall")
       throw CLI::ValidationError("--speed", "needs --realtime or --clock wall");
     if (options.realtime && options.clock == "wall")

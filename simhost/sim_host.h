@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dds/bus_flags.h"
+#include "dds/robot_flags.h"
 
 namespace corca::simhost {
 
@@ -36,7 +37,7 @@ struct SimHostOptions {
   // Robots whose base another program plays (a real robot, the Cyclone DDS base): the world
   // only watches their odometry (its origin at their start) for the referee.
   std::vector<std::int32_t> externalBases;
-  std::string robotNamespace = "robot{id}";  // each robot's ROS 2 namespace ({id}: its agent)
+  dds::RobotFlags robot;  // the robots' ROS 2 interface, as their agents have it
 };
 
 // Prints the result as one JSON line on stdout (like `corca run`); returns 0 when the run was

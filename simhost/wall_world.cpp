@@ -88,13 +88,17 @@ class WallWorld {
                                       options_.actuationDelay, Pose2{fleet_.tasks[i].start, 0.0}),
                              0.0, false});
       previous_.push_back(fleet_.tasks[i].start);
-      dds::RobotInterfaceOptions link;
-      link.ns = robot::robotNamespace(options_.robotNamespace, static_cast<std::int32_t>(i));
+      dds::RobotInterfaceOptions link =
+          dds::interfaceOf(options_.robot, static_cast<std::int32_t>(i));
       const bool external = std::find(options_.externalBases.begin(), options_.externalBases.end(),
                                       static_cast<std::int32_t>(i)) != options_.externalBases.end();
+      spdlog::info("world: agent {}'s base ({}): {}", i,
+                   external ? "played outside" : "played here", dds::describeInterface(link));
       if (external) {
+        // Odometry of an outside base begins at its start; a map pose needs no origin.
         const Vec2& start = fleet_.tasks[i].start;
-        link.odom_to_map = robot::FrameMap{{start.x(), start.y(), 0.0}};
+        if (link.pose_source == dds::PoseSource::kOdometry)
+          link.odom_to_map = robot::FrameMap{{start.x(), start.y(), 0.0}};
         watched_.push_back(
             std::make_unique<dds::RobotLink>(participant_.domainParticipant(), link));
         bases_.push_back(nullptr);

@@ -91,5 +91,70 @@ TEST(WallClock, ABadRobotNamespaceIsRefusedByName) {
   }
 }
 
+// The robot interface's parameters reach both sides: the agents command TwistStamped on topics
+// of their own naming and take map-frame poses (as from a localiser), the world's bases answer
+// on the same topics with the same types, and the robots swap places. Were a side to keep the
+// defaults, DDS would match nothing (other topics, other types) and the robots would stay blind.
+TEST(WallClock, TheRobotInterfaceParametersReachAgentsAndBases) {
+  constexpr int kDomain = 226;
+  DomainGuard guard(kDomain);
+  TempDir dir("wall-interface");
+  const std::string logs = dir / "logs";
+  const Output o = runToEnd({kCorca,
+                             "launch",
+                             "--json",
+                             "--domain",
+                             std::to_string(kDomain),
+                             "--map",
+                             map("gap-64-64.map"),
+                             "--scen",
+                             kSource + "/tests/data/two-robots.scenario",
+                             "--agents",
+                             "2",
+                             "--clock",
+                             "wall",
+                             "--speed",
+                             "5",
+                             "--log-level",
+                             "info",
+                             "--logs",
+                             logs,
+                             "--robot-ns",
+                             "fleet",
+                             "--cmd-topic",
+                             "cmd_{id}",
+                             "--cmd-type",
+                             "twist_stamped",
+                             "--pose-source",
+                             "map_pose",
+                             "--pose-topic",
+                             "pose_{id}",
+                             "--base-frame",
+                             "base_{id}"},
+                            dir, "launch");
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  const auto r = parseResult(o.out);
+  ASSERT_TRUE(r) << o.out << o.err;
+  EXPECT_TRUE(r->success()) << o.out;
+  EXPECT_EQ(r->collisions_agent(), 0);
+  const std::string wanted =
+      "commands on rt/fleet/cmd_1 (geometry_msgs/TwistStamped), pose from rt/fleet/pose_1 "
+      "(geometry_msgs/PoseWithCovarianceStamped)";
+  EXPECT_NE(slurp(fs::path(logs) / "agent-1.log").find(wanted), std::string::npos);
+  EXPECT_NE(slurp(fs::path(logs) / "simhost.log").find(wanted), std::string::npos);
+  EXPECT_TRUE(awaitDomainEmpty(kDomain).empty()) << describe(domainProcesses(kDomain));
+}
+
+// Without the wall clock there is no robot to speak to: the interface's flags are refused.
+TEST(WallClock, RobotInterfaceFlagsNeedTheWallClock) {
+  TempDir dir("wall-interface-lockstep");
+  const Output o = runToEnd({kCorca, "launch", "--map", map("gap-64-64.map"), "--scen",
+                             kSource + "/tests/data/two-robots.scenario", "--agents", "2",
+                             "--cmd-type", "twist_stamped", "--domain", "195"},
+                            dir, "launch");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("--cmd-type needs --clock wall"), std::string::npos) << o.err;
+}
+
 }  // namespace
 }  // namespace corca::it

@@ -18,6 +18,7 @@
 
 #include "common/config/behaviour.h"
 #include "dds/bus_flags.h"
+#include "dds/robot_flags.h"
 #include "io/config_io.h"
 #include "io/flags/instance_flags.h"
 #include "io/flags/param_flags.h"
@@ -40,6 +41,7 @@ struct LaunchFlags {
   flags::InstanceFlags instance;
   flags::ParamFlags params;
   dds::ProcessFlags process;
+  dds::RobotFlags robot;
   std::string plan;
   int agentsPerProcess = 1;
   bool realtime = false;
@@ -62,12 +64,13 @@ std::string readAll(const fs::path& path) {
   return text.str();
 }
 
-// The last non-empty line a child wrote to stderr: its one-line error.
+// The last non-empty line a child wrote to stderr: its one-line error (CLI11's pointer to --help
+// after a usage error says nothing about what was wrong).
 std::string lastLine(const fs::path& path) {
   std::istringstream in(readAll(path));
   std::string line, last;
   while (std::getline(in, line))
-    if (!line.empty()) last = line;
+    if (!line.empty() && line != "Run with --help for more information.") last = line;
   return last;
 }
 
@@ -115,6 +118,9 @@ class Launch {
       throw flags::UsageError("--realtime paces lock-step; --clock wall runs in real time already");
     if (flags_.base != "holonomic" && flags_.clock != "wall")
       throw flags::UsageError("--base diff-drive needs --clock wall");
+    if (const auto robot = dds::robotArgs(flags_.robot); !robot.empty() && flags_.clock != "wall")
+      throw flags::UsageError(robot.front() +
+                              " needs --clock wall (robots are lock-step's bodies)");
     if (flags_.speed != 1.0 && !flags_.realtime && flags_.clock != "wall")
       throw flags::UsageError("--speed needs --realtime or --clock wall");
     const Params params = flags_.params.resolve();
@@ -151,8 +157,11 @@ class Launch {
     const bool wall = flags_.clock == "wall";
     const std::string speed = fmt::format("{:g}", flags_.speed);
     if (flags_.realtime) simhost.insert(simhost.end(), {"--realtime", "--speed", speed});
-    if (wall)
+    const std::vector<std::string> robotArgs = dds::robotArgs(flags_.robot);
+    if (wall) {
       simhost.insert(simhost.end(), {"--clock", "wall", "--speed", speed, "--base", flags_.base});
+      simhost.insert(simhost.end(), robotArgs.begin(), robotArgs.end());
+    }
     std::string recordPath = flags_.record;
     if (recordPath.empty() && !flags_.picture.empty()) recordPath = (logs_ / "run.rec").string();
     if (!recordPath.empty()) {
@@ -182,8 +191,10 @@ class Launch {
         argv.insert(argv.end(), {"--id", block});
       else
         argv.insert(argv.end(), {"--ids", block});
-      if (wall)
+      if (wall) {
         argv.insert(argv.end(), {"--clock", "wall", "--speed", speed, "--base", flags_.base});
+        argv.insert(argv.end(), robotArgs.begin(), robotArgs.end());
+      }
       group_.start(withBus(argv), (logs_ / ("agent-" + block + ".out")).string(),
                    (logs_ / ("agent-" + block + ".log")).string());
     }
@@ -349,6 +360,7 @@ Command addLaunchCommand(CLI::App& parent) {
                     "Keep every process's log in this directory (default: a temporary one, "
                     "removed afterwards)");
   flags->params.addTo(*c.app);
+  dds::addRobotFlags(*c.app, flags->robot);
   dds::addProcessFlags(*c.app, flags->process);
   c.run = [flags] {
     Launch launch(*flags);

@@ -10,6 +10,7 @@ add_library(corca_dds_flags STATIC ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp
                                    ${PROJECT_SOURCE_DIR}/dds/robot_flags.cpp)
 target_link_libraries(corca_dds_flags PUBLIC CLI11::CLI11)
 corca_layer(dds_flags TARGET corca_dds_flags SOURCES ${CORCA_DDS_FLAGS_FILES})
+corca_unity(corca_dds_flags)
 
 file(GLOB CORCA_DDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM CORCA_DDS_SOURCES ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp

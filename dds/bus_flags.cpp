@@ -1,5 +1,6 @@
 #include "dds/bus_flags.h"
 
+#include <CLI/CLI.hpp>
 #include <sstream>
 
 namespace corca::dds {

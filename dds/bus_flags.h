@@ -2,11 +2,16 @@
 // the others. One definition, so `corca launch` can pass them on unchanged.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
 #include "dds/bus_options.h"
+
+// Declared, not included: most users of these options never see a command line, and CLI11 is
+// the costliest header to compile in the tree.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace corca::dds {
 

@@ -1,5 +1,7 @@
 #include "dds/robot_flags.h"
 
+#include <CLI/CLI.hpp>
+
 namespace corca::dds {
 
 void addRobotFlags(CLI::App& app, RobotFlags& flags) {

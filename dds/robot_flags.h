@@ -5,9 +5,14 @@
 // by dds::interfaceOf (dds/robot_link.h).
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+
+// Declared, not included: most users of these options never see a command line, and CLI11 is
+// the costliest header to compile in the tree.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace corca::dds {
 

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -21,6 +22,7 @@
 #include "common/engine/audience.h"
 #include "common/kinematics/trackable_velocities.h"
 #include "common/kinematics/velocity_tracker.h"
+#include "common/membership/wall_membership.h"
 #include "common/realtime/cycle_schedule.h"
 #include "common/realtime/neighbour_memory.h"
 #include "common/robot/frames.h"
@@ -190,6 +192,33 @@ class WallAgent {
   void takeTicks() {
     for (auto& [tick, info] : dds::takeAll<idl::Tick>(tickReader_))
       if (!tick_ || tick.stop() || tick.time() >= tick_->time()) tick_ = std::move(tick);
+    if (tick_ && !tick_->stop() && memory_) noteLosses(*tick_);
+  }
+
+  // The world leaves the processes it has found lost out of its frames' layout (the run's loss
+  // verdict, membership/wall_membership.h): their robots have stopped, so they are frozen where
+  // they could be by now, and never move again in this agent's view.
+  void noteLosses(const idl::Tick& tick) {
+    std::vector<membership::HostedBlock> layout;
+    for (std::size_t p = 0; p < tick.process_first().size() && p < tick.process_count().size(); ++p)
+      layout.push_back({tick.process_first()[p], tick.process_count()[p], 0, {}});
+    const double now = wallNow() * options_.speed;
+    for (std::int32_t id : membership::agentsOutside(fleet_.tasks.size(), layout)) {
+      if (!lost_.insert(id).second) continue;
+      if (block_->hosts(id)) {
+        // The others treat its robots as stopped for good: make it so before leaving.
+        std::fill(baseCommands_.begin(), baseCommands_.end(), BaseCommand{});
+        commandBases(now);
+        throw std::runtime_error(name() + ": the world has given agent " + std::to_string(id) +
+                                 " up as lost; stopping");
+      }
+      spdlog::info("{}: agent {} lost: a static obstacle from now on", name(), id);
+      const auto at = static_cast<std::size_t>(id) * 2;
+      if (tick.positions().size() == 2 * fleet_.tasks.size())
+        memory_->lose(id, now, Vec2(tick.positions()[at], tick.positions()[at + 1]));
+      else
+        memory_->lose(id, now);
+    }
   }
 
   void cycle(std::int64_t k) {
@@ -401,6 +430,7 @@ class WallAgent {
   std::optional<AddressBook> book_;
   std::optional<NeighbourMemory> memory_;
   std::optional<idl::Tick> tick_;  // the world's newest frame
+  std::set<std::int32_t> lost_;    // agents the world has given up
   Clock::time_point start_;
   const LoopTimer* timer_ = nullptr;
   DurationHistogram ageStats_{LoopStats::kStateAgeBinSeconds};

@@ -15,6 +15,7 @@
 #include <deque>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -25,6 +26,9 @@
 #include "common/kinematics/base_body.h"
 #include "common/kinematics/closest_approach.h"
 #include "common/kinematics/pose_noise.h"
+#include "common/membership/id_list.h"
+#include "common/membership/verdicts.h"
+#include "common/membership/wall_membership.h"
 #include "common/realtime/loop_stats.h"
 #include "common/robot/ros_names.h"
 #include "dds/base_link.h"
@@ -67,6 +71,11 @@ class WallWorld {
     statesReader_ = participant_.reader(dds::TopicKind::kStates, wakeup_);
     tickWriter_ = participant_.writer(dds::TopicKind::kTick);
     readyWriter_ = participant_.writer(dds::TopicKind::kReady);
+    participant_.onPeerChange(
+        [this](const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, bool gone) {
+          std::lock_guard lock(peerMutex_);
+          peerEvents_.push_back({dds::peerOf(prefix), gone, wallNow()});
+        });
   }
 
   int run() {
@@ -153,6 +162,38 @@ class WallWorld {
   void awaitProcesses() {
     blocks_ =
         dds::awaitAgents(readyReader_, wakeup_, agents_, fleet_.runId, options_.process, stop_);
+    // As in lock-step: a process whose lease ran out, gone half a lease more, is lost. By then
+    // its robot has stopped: the command watchdog is shorter than the lease.
+    membership_.emplace(blocks_, options_.process.bus.leaseSeconds / 2.0);
+  }
+
+  // Wall seconds since the world started: the clock of the leases.
+  double wallNow() const {
+    return std::chrono::duration<double>(Clock::now() - processStart_).count();
+  }
+
+  // Discovery's news of the agent processes, and the losses it makes
+  // (membership/wall_membership.h). Returns the verdict that ends the run, if any: a loss without
+  // --tolerate-loss.
+  std::optional<membership::Verdict> checkLosses() {
+    std::vector<PeerEvent> events;
+    {
+      std::lock_guard lock(peerMutex_);
+      events.swap(peerEvents_);
+    }
+    for (const PeerEvent& e : events) {
+      if (e.gone)
+        membership_->peerGone(e.peer, e.at);
+      else
+        membership_->peerBack(e.peer);
+    }
+    const std::vector<std::int32_t> fresh = membership_->poll(wallNow());
+    if (fresh.empty()) return std::nullopt;
+    spdlog::warn("lost {} (no news for {} s)", membership::idList(fresh),
+                 options_.process.bus.leaseSeconds);
+    if (!options_.tolerateLoss) return membership::lostVerdict(fresh, membership_->lost());
+    nextTick_ = 0.0;  // the next frame tells the agents, without waiting for the second
+    return std::nullopt;
   }
 
   // Run time now (s): wall time since cycle 0 times the speed.
@@ -197,6 +238,11 @@ class WallWorld {
         ++cycle;
         observe(cycle);
         if (monitor_->finished()) break;
+        if ((verdict_ = checkLosses())) break;
+        if (membership_->onlyLostRemain(monitor_->atGoal())) {
+          verdict_ = membership::arrivedExceptLostVerdict(membership_->lost());
+          break;
+        }
         if (capSeconds_ > 0.0 && t >= capSeconds_) {
           reason = "makespan_cap";
           break;
@@ -322,7 +368,13 @@ class WallWorld {
     tick.stop(false);
     tick.start_ns(startNs_);
     tick.time(t);
-    for (const membership::HostedBlock& p : blocks_) {
+    // Where every robot truly is: what a loss verdict puts a lost robot's neighbours by.
+    for (std::size_t i = 0; i < agents_; ++i) {
+      const Vec2 at = positionOf(i);
+      tick.positions().push_back(static_cast<float>(at.x()));
+      tick.positions().push_back(static_cast<float>(at.y()));
+    }
+    for (const membership::HostedBlock& p : membership_->live()) {
       tick.process_first().push_back(p.first);
       tick.process_count().push_back(p.count);
       tick.bundles_due().push_back(0);
@@ -357,7 +409,8 @@ class WallWorld {
     }
   }
 
-  int finish(std::int64_t cycle, const std::string& cut) {
+  int finish(std::int64_t cycle, std::string cut) {
+    if (verdict_) cut = verdict_->reason;
     const std::string reason = cut.empty() ? stopReasonName(monitor_->stopReason()) : cut;
     idl::Tick tick;
     tick.step(frames_++);
@@ -387,6 +440,8 @@ class WallWorld {
       result.set_stop_reason(cut);
       result.set_success(false);
     }
+    for (std::int32_t id : membership_->lost()) result.add_lost_agents(id);
+    if (verdict_) result.set_stop_detail(verdict_->detail);
     LoopStats total;
     for (const auto& [first, s] : loopStats_) total.merge(s);
     proto::RealtimeSummary& rt = *result.mutable_realtime();
@@ -408,7 +463,9 @@ class WallWorld {
     std::cout << line << "\n" << std::flush;
     if (!options_.resultPath.empty()) io::writeTextFile(options_.resultPath, line + "\n");
     if (record_) record_.reset();
-    const int code = stop_ ? kExitInterrupted : kExitOk;
+    const bool aborted = verdict_ && verdict_->reason == "agent_lost";
+    if (aborted) std::cerr << "corca-simhost: error: " << verdict_->detail << "\n";
+    const int code = stop_ ? kExitInterrupted : aborted ? kExitRuntime : kExitOk;
     if (dds::canLeaveNow(options_.process.bus.transport)) dds::leaveNow(code);
     return code;
   }
@@ -425,6 +482,15 @@ class WallWorld {
   dds::Fleet fleet_;
   std::size_t agents_ = 0;
   std::vector<membership::HostedBlock> blocks_;
+  std::optional<membership::WallMembership> membership_;
+  std::optional<membership::Verdict> verdict_;  // what ended the run, when membership did
+  struct PeerEvent {
+    membership::PeerId peer;
+    bool gone = false;
+    double at = 0.0;  // wallNow()
+  };
+  std::mutex peerMutex_;
+  std::vector<PeerEvent> peerEvents_;  // from Fast DDS's thread, not yet fed
   std::optional<RunMonitor> monitor_;
   std::vector<Body> bodies_;
   std::vector<std::unique_ptr<dds::BaseLink>> bases_;     // per robot played here, its interface

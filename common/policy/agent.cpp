@@ -6,6 +6,13 @@
 #include "common/policy/steering.h"
 
 namespace corca {
+namespace {
+
+// A neighbour unheard of for this long (s) is silent, not late (docs/realtime.md, "Neighbours"):
+// five cycles at the paper's dt, while a neighbour within range sends every cycle.
+constexpr double kSilentAfterSeconds = 0.5;
+
+}  // namespace
 
 Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour)
     : id_(id),
@@ -187,14 +194,29 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
   }
   std::vector<double>& combinedRadii = orca_.combinedRadii;
   combinedRadii.clear();
+  bool stop = false;
   if (selected_.uncertain) {
-    // Keep clear of everywhere an aged neighbour may have got to since its state.
-    for (const AgentState* s : selected_.states)
-      combinedRadii.push_back(2.0 * world.params.velocityRadius() + s->uncertainty);
+    // Keep clear of everywhere an aged neighbour may have got to since its state. Inside that
+    // disc ORCA's collision case would push the agent out within a step, at full speed and
+    // perhaps into someone else, away from a place the neighbour is most likely not at: the
+    // disc is shrunk to touch the agent instead, which forbids only coming nearer. A silent
+    // neighbour's disc grows at max speed, faster than the agent can leave it: once it could
+    // reach the agent within a cycle, the agent stops (the neighbour, if alive, sees it stand).
+    const double body = 2.0 * world.params.velocityRadius();
+    const double step = world.params.maxSpeed * world.params.dt;
+    const double silent = world.params.maxSpeed * kSilentAfterSeconds;
+    for (const AgentState* s : selected_.states) {
+      const double apart = (s->position - self.position).norm();
+      double combined = body + s->uncertainty;
+      if (s->uncertainty > 0.0 && apart < combined) combined = std::max(body, apart);
+      if (s->uncertainty > silent && apart < body + s->uncertainty + step) stop = true;
+      combinedRadii.push_back(combined);
+    }
   }
   d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
                                    selected_.discs, world.obstacles, world.grid, world.params,
                                    orca_.scratch, orca_.walls, combinedRadii, self.trackable);
+  if (stop) d.velocity = Vec2::Zero();
   return d;
 }
 

@@ -7,7 +7,8 @@ namespace corca {
 NeighbourMemory::Heard NeighbourMemory::hear(const AgentState& state, double time, double now,
                                              bool withCommand) {
   const auto it = heard_.find(state.id);
-  if (it != heard_.end() && time <= it->second.time) return Heard::kOlder;
+  if (it != heard_.end() && (time <= it->second.time || it->second.lostAt >= 0.0))
+    return Heard::kOlder;
   Entry e{state, time, withCommand, 0.0};
   Heard heard = Heard::kKept;
   if (time > now + rule_.clockSkew) {
@@ -28,7 +29,7 @@ const std::vector<AgentState>& NeighbourMemory::view(double now, std::int32_t fi
   largest_ = 0.0;
   for (const auto& [id, e] : heard_) {
     if (id >= first && id < first + count) continue;
-    const double age = std::max(0.0, now - e.time);
+    const double age = std::max(0.0, (e.lostAt >= 0.0 ? std::min(now, e.lostAt) : now) - e.time);
     AgentState s = e.state;
     double unknown = age + rule_.clockSkew + e.offset;  // time it may have moved unseen
     if (e.withCommand) {
@@ -45,6 +46,24 @@ const std::vector<AgentState>& NeighbourMemory::view(double now, std::int32_t fi
     ages_.push_back(age);
   }
   return view_;
+}
+
+void NeighbourMemory::lose(std::int32_t id, double now, std::optional<Vec2> where) {
+  auto it = heard_.find(id);
+  if (it != heard_.end() && it->second.lostAt >= 0.0) return;
+  if (where) {
+    Entry e;
+    if (it != heard_.end()) e.state = it->second.state;
+    e.state.id = id;
+    e.state.position = *where;
+    e.state.velocity = Vec2::Zero();
+    e.time = now;
+    e.withCommand = false;
+    e.lostAt = now;
+    heard_[id] = e;
+    return;
+  }
+  if (it != heard_.end()) it->second.lostAt = now;
 }
 
 }  // namespace corca

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "common/protocol/messages.h"
@@ -40,6 +41,11 @@ class NeighbourMemory {
   // by their command for at most one cycle, velocity zero once that cycle is over, and
   // `uncertainty` what the disc may have grown since (docs/realtime.md). Ordered by id.
   const std::vector<AgentState>& view(double now, std::int32_t first = -1, std::int32_t count = 0);
+  // The run's loss verdict on `id` at `now` (membership/wall_membership.h): its robot has stopped,
+  // so its disc stops growing: from now on it is what it was at `now`, whatever else is heard of
+  // it. `where`: the robot's true position, when the verdict says it (the real-time world's
+  // does): it stands there, a disc of its own size. Without it, an id never heard of is ignored.
+  void lose(std::int32_t id, double now, std::optional<Vec2> where = std::nullopt);
   // The age (now - time, at least 0) of each state in the last view, in its order.
   const std::vector<double>& ages() const { return ages_; }
   // The largest uncertainty in the last view.
@@ -51,7 +57,8 @@ class NeighbourMemory {
     AgentState state;
     double time = 0.0;
     bool withCommand = true;
-    double offset = 0.0;  // how far its clock ran ahead, beyond the skew bound
+    double offset = 0.0;   // how far its clock ran ahead, beyond the skew bound
+    double lostAt = -1.0;  // the loss verdict's time; negative: not lost
   };
   AgingRule rule_;
   std::map<std::int32_t, Entry> heard_;

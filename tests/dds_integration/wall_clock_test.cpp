@@ -3,6 +3,10 @@
 // Fast DDS; the assertions are about what happened to the bodies, never about timing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <csignal>
+#include <thread>
+
 #include "dds_process.h"
 
 namespace corca::it {
@@ -142,6 +146,77 @@ TEST(WallClock, TheRobotInterfaceParametersReachAgentsAndBases) {
       "(geometry_msgs/PoseWithCovarianceStamped)";
   EXPECT_NE(slurp(fs::path(logs) / "agent-1.log").find(wanted), std::string::npos);
   EXPECT_NE(slurp(fs::path(logs) / "simhost.log").find(wanted), std::string::npos);
+  EXPECT_TRUE(awaitDomainEmpty(kDomain).empty()) << describe(domainProcesses(kDomain));
+}
+
+// A wall-clock fleet of three processes loses the one hosting agents 2-3 (SIGKILL once the
+// robots move): the world gives it up a lease and a half later, and the run either ends there
+// (agent_lost, naming them) or, with --tolerate-loss, goes on with their robots as static
+// obstacles where they stopped, without a contact.
+struct WallKill {
+  Output launch;
+  std::optional<proto::RunResult> result;
+  std::string agentLog;
+};
+
+WallKill killAgentsTwoAndThree(int domain, bool tolerate, const TempDir& dir) {
+  std::vector<std::string> argv = crossingArgs(domain, "corca");
+  const std::string logs = dir / "logs";
+  argv.back() = "2";  // agents per process: three processes
+  // At twice real time rather than five: a contact here must come from the loss, never from a
+  // loaded machine's late loops. 400 steps bound the run that goes on.
+  *std::find(argv.begin(), argv.end(), "5") = "2";
+  argv.insert(argv.end(),
+              {"--lease-s", "1", "--log-level", "info", "--logs", logs, "--max-steps", "400"});
+  if (tolerate) argv.push_back("--tolerate-loss");
+  Child launch(argv, dir / "launch.out", dir / "launch.err");
+  EXPECT_TRUE(awaitText(fs::path(logs) / "simhost.log", "; wall clock"));
+  std::this_thread::sleep_for(1500ms);
+  const auto pids = domainProcesses(domain, "--ids", "2-3");
+  EXPECT_EQ(pids.size(), 1U) << describe(domainProcesses(domain));
+  if (pids.size() == 1) {
+    EXPECT_EQ(::kill(pids[0], SIGKILL), 0);
+  }
+  WallKill run;
+  run.launch.code = launch.exitCode(kLaunchTimeout);
+  run.launch.out = launch.stdout_text();
+  run.launch.err = launch.stderr_text();
+  run.result = parseResult(run.launch.out);
+  run.agentLog = slurp(fs::path(logs) / "agent-0-1.log");
+  return run;
+}
+
+TEST(WallClock, AKilledProcessEndsTheRunAsAgentLost) {
+  constexpr int kDomain = 227;
+  DomainGuard guard(kDomain);
+  TempDir dir("wall-killed");
+  const WallKill run = killAgentsTwoAndThree(kDomain, false, dir);
+  EXPECT_EQ(run.launch.code, 4) << run.launch.out << run.launch.err;
+  ASSERT_TRUE(run.result) << run.launch.out << run.launch.err;
+  EXPECT_EQ(run.result->stop_reason(), "agent_lost");
+  EXPECT_EQ(run.result->stop_detail(), "agents 2-3 vanished (DDS lease expired)");
+  ASSERT_EQ(run.result->lost_agents_size(), 2);
+  EXPECT_EQ(run.result->lost_agents(0), 2);
+  EXPECT_EQ(run.result->collisions_agent(), 0);
+  EXPECT_TRUE(awaitDomainEmpty(kDomain).empty()) << describe(domainProcesses(kDomain));
+}
+
+TEST(WallClock, WithToleratedLossesTheOthersGoOnAroundTheStoppedRobots) {
+  constexpr int kDomain = 228;
+  DomainGuard guard(kDomain);
+  TempDir dir("wall-tolerated");
+  const WallKill run = killAgentsTwoAndThree(kDomain, true, dir);
+  EXPECT_EQ(run.launch.code, 0) << run.launch.out << run.launch.err;
+  ASSERT_TRUE(run.result) << run.launch.out << run.launch.err;
+  // Whether the others get home depends on where the lost robots stopped (the Gap's opening is
+  // one cell wide); they are never run into, and the run goes on to its end.
+  EXPECT_NE(run.result->stop_reason(), "agent_lost");
+  ASSERT_EQ(run.result->lost_agents_size(), 2);
+  EXPECT_EQ(run.result->lost_agents(1), 3);
+  EXPECT_EQ(run.result->collisions_agent(), 0);
+  EXPECT_EQ(run.result->realtime().contacts(), 0);
+  EXPECT_NE(run.agentLog.find("agent 3 lost: a static obstacle from now on"), std::string::npos)
+      << run.agentLog;
   EXPECT_TRUE(awaitDomainEmpty(kDomain).empty()) << describe(domainProcesses(kDomain));
 }
 

@@ -92,8 +92,10 @@ TEST(NeighbourMemory, AnOlderStateStopsAndGrowsAtMaxSpeed) {
 
 TEST(NeighbourMemory, KeepsTheNewestWhateverTheOrderOfArrival) {
   NeighbourMemory m(AgingRule{0.1, 1.0, 0.0});
-  EXPECT_EQ(m.hear(neighbourState(1, Vec2(2, 0), Vec2::Zero()), 0.2, 0.3), NeighbourMemory::Heard::kKept);
-  EXPECT_EQ(m.hear(neighbourState(1, Vec2(1, 0), Vec2::Zero()), 0.1, 0.3), NeighbourMemory::Heard::kOlder);
+  EXPECT_EQ(m.hear(neighbourState(1, Vec2(2, 0), Vec2::Zero()), 0.2, 0.3),
+            NeighbourMemory::Heard::kKept);
+  EXPECT_EQ(m.hear(neighbourState(1, Vec2(1, 0), Vec2::Zero()), 0.1, 0.3),
+            NeighbourMemory::Heard::kOlder);
   EXPECT_EQ(m.hear(neighbourState(1, Vec2(1, 0), Vec2::Zero()), 0.2, 0.3),
             NeighbourMemory::Heard::kOlder);  // a duplicate
   EXPECT_NEAR(m.view(0.3)[0].position.x(), 2.0, 1e-12);
@@ -121,12 +123,49 @@ TEST(NeighbourMemory, AClockAheadOfTheBoundIsTreatedAsStale) {
 
 TEST(NeighbourMemory, AViewLeavesOutTheAgentsOfTheAskingBlock) {
   NeighbourMemory m(AgingRule{});
-  for (std::int32_t id = 0; id < 5; ++id) m.hear(neighbourState(id, Vec2(id, 0), Vec2::Zero()), 0, 0);
+  for (std::int32_t id = 0; id < 5; ++id)
+    m.hear(neighbourState(id, Vec2(id, 0), Vec2::Zero()), 0, 0);
   const auto& view = m.view(0.0, 1, 2);
   ASSERT_EQ(view.size(), 3U);
   EXPECT_EQ(view[0].id, 0);
   EXPECT_EQ(view[1].id, 3);
   EXPECT_EQ(view[2].id, 4);
+}
+
+// A lost robot has stopped: its disc stops growing at the verdict, and nothing heard of it
+// later (a stale copy, or a process wrongly thought lost) moves it again.
+TEST(NeighbourMemory, ALostNeighbourIsFrozenAtTheVerdict) {
+  NeighbourMemory m(AgingRule{0.1, 1.0, 0.0});
+  m.hear(neighbourState(2, Vec2(1, 1), Vec2(1, 0)), 0.5, 0.5);
+  m.hear(neighbourState(4, Vec2(3, 3), Vec2(1, 0)), 0.5, 0.5);
+  m.lose(2, 2.6);
+  m.lose(7, 2.6);  // never heard of: nothing to freeze
+  const auto& view = m.view(10.0);
+  ASSERT_EQ(view.size(), 2U);
+  EXPECT_NEAR(view[0].uncertainty, 2.0, 1e-12);  // 2.1 s old at the verdict, one cycle exact
+  EXPECT_EQ(view[0].velocity, Vec2::Zero());
+  EXPECT_NEAR(view[1].uncertainty, 9.4, 1e-12);  // the other one keeps growing
+  EXPECT_EQ(m.hear(neighbourState(2, Vec2(5, 5), Vec2::Zero()), 9.0, 10.0),
+            NeighbourMemory::Heard::kOlder);
+  EXPECT_NEAR(m.view(20.0)[0].uncertainty, 2.0, 1e-12);
+  EXPECT_NEAR(m.view(20.0)[0].position.x(), 1.1, 1e-12);
+}
+
+// A verdict that says where the robot stopped puts it there, with no growth at all, whether it
+// was heard of before or not.
+TEST(NeighbourMemory, ALostNeighbourStandsWhereTheVerdictSaysItStopped) {
+  NeighbourMemory m(AgingRule{0.1, 1.0, 0.0});
+  m.hear(neighbourState(2, Vec2(1, 1), Vec2(1, 0)), 0.5, 0.5);
+  m.lose(2, 3.0, Vec2(1.7, 1.2));
+  m.lose(5, 3.0, Vec2(4.0, 4.0));
+  const auto& view = m.view(30.0);
+  ASSERT_EQ(view.size(), 2U);
+  EXPECT_EQ(view[0].position, Vec2(1.7, 1.2));
+  EXPECT_EQ(view[0].velocity, Vec2::Zero());
+  EXPECT_EQ(view[0].uncertainty, 0.0);
+  EXPECT_EQ(view[1].id, 5);
+  EXPECT_EQ(view[1].position, Vec2(4.0, 4.0));
+  EXPECT_EQ(view[1].uncertainty, 0.0);
 }
 
 }  // namespace

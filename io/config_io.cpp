@@ -11,6 +11,7 @@
 
 #include "common/config/param_table.h"
 #include "common/map/input_error.h"
+#include "io/input_file.h"
 
 namespace corca::io {
 namespace {
@@ -73,6 +74,12 @@ proto::Config toProto(const Params& p) {
 }
 
 Params applyConfig(const proto::Config& c, Params p, const std::string& source) {
+  p = mergeConfig(c, p, source);
+  if (const auto problem = checkParams(p)) throw InputError(source, 0, *problem);
+  return p;
+}
+
+Params mergeConfig(const proto::Config& c, Params p, const std::string& source) {
   const Reflection* r = c.GetReflection();
   for (const ParamInfo& info : paramTable()) {
     const FieldDescriptor* field = configField(info);
@@ -97,40 +104,62 @@ Params applyConfig(const proto::Config& c, Params p, const std::string& source) 
         },
         info.member);
   }
-  if (const auto problem = checkParams(p)) throw InputError(source, 0, *problem);
   return p;
 }
 
-Params loadConfigFile(const std::string& path, const Params& base) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot read file");
-  std::stringstream text;
-  text << in.rdbuf();
+namespace {
+
+proto::Config parseConfigFile(const std::string& path, const std::string& text) {
   proto::Config config;
   google::protobuf::TextFormat::Parser parser;
   FirstError errors;
   parser.RecordErrorsTo(&errors);
-  if (!parser.ParseFromString(text.str(), &config)) {
+  if (!parser.ParseFromString(text, &config))
     throw InputError(path, errors.line(), errors.message());
+  return config;
+}
+
+int lineSetting(const std::string& text, const std::string& field) {
+  std::istringstream lines(text);
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    const auto start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, field.size(), field) != 0) continue;
+    // The whole field name, not a prefix of a longer one (time_horizon vs time_horizon_obst).
+    const auto after = line.find_first_not_of(" \t", start + field.size());
+    if (after != std::string::npos && (line[after] == ':' || line[after] == '{')) return number;
   }
+  return 0;
+}
+
+}  // namespace
+
+Params loadConfigFile(const std::string& path, const Params& base) {
+  const std::string text = readInputFile(path);
+  const proto::Config config = parseConfigFile(path, text);
   try {
     return applyConfig(config, base, path);
   } catch (const InputError& e) {
     // Point at the line that set the offending field.
     const std::string field = e.message().substr(0, e.message().find(':'));
-    std::istringstream lines(text.str());
-    std::string line;
-    for (int number = 1; std::getline(lines, line); ++number) {
-      const auto start = line.find_first_not_of(" \t");
-      if (start == std::string::npos || line.compare(start, field.size(), field) != 0) continue;
-      // The whole field name, not a prefix of a longer one (time_horizon vs time_horizon_obst).
-      const auto after = line.find_first_not_of(" \t", start + field.size());
-      if (after != std::string::npos && (line[after] == ':' || line[after] == '{')) {
-        throw InputError(path, number, e.message());
-      }
-    }
-    throw;
+    throw InputError(path, lineSetting(text, field), e.message());
   }
+}
+
+Params mergeConfigFile(const std::string& path, const Params& base) {
+  const std::string text = readInputFile(path);
+  try {
+    return mergeConfig(parseConfigFile(path, text), base, path);
+  } catch (const InputError& e) {
+    if (e.line() > 0) throw;
+    const std::string field = e.message().substr(0, e.message().find(':'));
+    throw InputError(path, lineSetting(text, field), e.message());
+  }
+}
+
+InputError configFileError(const std::string& path, const std::string& problem) {
+  const std::string field = problem.substr(0, problem.find(':'));
+  return InputError(path, lineSetting(readInputFile(path), field), problem);
 }
 
 }  // namespace corca::io

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -36,6 +37,10 @@ struct ParamInfo {
   const char* meaning;  // one line, for --help and docs/cli.md
   // For an optional member: the value it takes while unset.
   double (*unset)(const Params&) = nullptr;
+  // The largest value accepted (inclusive); infinity for none beyond the range's.
+  double max = std::numeric_limits<double>::infinity();
+  // The smallest value accepted (inclusive) where the range's own bound is not enough.
+  double min = -std::numeric_limits<double>::infinity();
 };
 
 // Every field of Params, in the order checkParams judges them.

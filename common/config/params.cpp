@@ -51,6 +51,9 @@ std::optional<std::string> checkParams(const Params& p) {
   if (2.0 * p.velocityRadius() >= p.cellSize)
     return "safety_margin: radius plus safety margin must be below half the cell size, or one-cell "
            "passages close";
+  // An agent a cell from its goal must not count as arrived (nor every agent at the first step).
+  if (p.goalTolerance > 0.5 * p.cellSize)
+    return "goal_tolerance: must be at most half the cell size";
   return std::nullopt;
 }
 

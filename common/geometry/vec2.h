@@ -12,6 +12,10 @@ using Vec2 = Eigen::Vector2d;
 // floor(v) as an int, for v within int range, without a call into libm: grid cells are looked up
 // several times per agent and step.
 inline int floorToInt(double v) {
+  // A point far off the map (or NaN) must not make the conversion undefined, nor a loop over the
+  // cells between two such points endless: clamped to +-2^30 cells, far past any map.
+  constexpr double kLimit = 1073741824.0;
+  v = v > kLimit ? kLimit : (v > -kLimit ? v : -kLimit);
   const int truncated = static_cast<int>(v);
   return v < truncated ? truncated - 1 : truncated;
 }

@@ -12,8 +12,8 @@ NeighbourGrid::NeighbourGrid(double width, double height, double bucketSize)
 
 int NeighbourGrid::bucketOf(const Vec2& p) const {
   // Positions off the map (which only a bug produces) are clamped to the border buckets.
-  const int bx = std::clamp(static_cast<int>(std::floor(p.x() / bucketSize_)), 0, columns_ - 1);
-  const int by = std::clamp(static_cast<int>(std::floor(p.y() / bucketSize_)), 0, rows_ - 1);
+  const int bx = std::clamp(floorToInt(p.x() / bucketSize_), 0, columns_ - 1);
+  const int by = std::clamp(floorToInt(p.y() / bucketSize_), 0, rows_ - 1);
   return by * columns_ + bx;
 }
 

@@ -86,7 +86,7 @@ bool ParamFlags::algorithmGiven() const {
 
 Params ParamFlags::resolve() const {
   Params p;
-  if (!configPath_.empty()) p = io::loadConfigFile(configPath_, p);
+  if (!configPath_.empty()) p = io::mergeConfigFile(configPath_, p);
   proto::Config flags;
   const auto* reflection = flags.GetReflection();
   const auto table = paramTable();
@@ -114,13 +114,27 @@ Params ParamFlags::resolve() const {
         },
         values_[i]);
   }
-  try {
-    p = io::applyConfig(flags, p, "command line");
-  } catch (const InputError& e) {
+  const auto asUsage = [](const std::string& problem) {
     // A bad flag value is a usage error; name the flag, not the config field.
-    std::string field = e.message().substr(0, e.message().find(':'));
+    std::string field = problem.substr(0, problem.find(':'));
     std::replace(field.begin(), field.end(), '_', '-');
-    throw UsageError("--" + field + e.message().substr(field.size()));
+    return UsageError("--" + field + problem.substr(field.size()));
+  };
+  try {
+    p = io::mergeConfig(flags, p, "command line");
+  } catch (const InputError& e) {
+    throw asUsage(e.message());
+  }
+  // The merged result is what is checked: a flag may override a bad value of the file. The
+  // problem is the flag's when a flag set that field (or there is no file), else the file's.
+  if (const auto problem = checkParams(p)) {
+    const std::string field = problem->substr(0, problem->find(':'));
+    bool fromFlag = configPath_.empty();
+    for (std::size_t i = 0; i < table.size(); ++i)
+      if (field == table[i].name)
+        fromFlag = fromFlag || std::visit([](const auto& v) { return v.has_value(); }, values_[i]);
+    if (fromFlag) throw asUsage(*problem);
+    throw io::configFileError(configPath_, *problem);
   }
   return p;
 }

@@ -20,6 +20,8 @@ class ParamFlags {
   // Throws InputError on a bad config file, UsageError on a bad flag value (named by its flag).
   Params resolve() const;
   bool algorithmGiven() const;
+  // The --config file, empty when none: an input that no output may replace.
+  const std::string& configPath() const { return configPath_; }
 
  private:
   // A flag's value as given, typed like its Params member (an algorithm as its name).

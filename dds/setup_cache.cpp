@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/map/input_error.h"
+#include "io/input_file.h"
 #include "io/proto/setup.pb.h"
 
 namespace corca::dds {
@@ -35,10 +36,10 @@ void saveSetup(const std::string& path, const idl::FleetSetup& setup) {
 std::optional<idl::FleetSetup> loadSetup(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read the setup cache");
+  // Bounded, regular files only (io/input_file.h): a FIFO or device here must not hang the agent.
+  const std::string bytes = io::readInputFile(path);
   proto::SetupCache cache;
-  if (!cache.ParseFromIstream(&in) || cache.run_id().empty() || cache.plan().empty())
+  if (!cache.ParseFromString(bytes) || cache.run_id().empty() || cache.plan().empty())
     throw InputError(path, 0,
                      "not a corca setup cache (written by corca-agent --setup-cache); remove it "
                      "to wait for the coordinator instead");

@@ -11,31 +11,12 @@
 
 #include "common/map/input_error.h"
 #include "common/map/movingai.h"
+#include "io/input_file.h"
+#include "io/output_file.h"
 #include "proto/scenario.pb.h"
 
 namespace corca::io {
 namespace {
-
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
-
-// stdio rather than iostreams: errno after a failed fopen/fread is what names the reason.
-std::string readFile(const std::string& path) {
-  errno = 0;
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw InputError(path, 0, std::string("cannot read file: ") + std::strerror(errno));
-  std::string text;
-  char buffer[1 << 16];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
-  // A directory opens fine on Linux; the failure (EISDIR) only shows on the first read.
-  if (std::ferror(file.get()) != 0) {
-    throw InputError(path, 0, std::string("cannot read file: ") + std::strerror(errno));
-  }
-  return text;
-}
 
 // Keeps the first error only: later ones are usually knock-on effects of it.
 class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
@@ -104,27 +85,19 @@ Scenario parseScenarioText(const std::string& text, const std::string& path) {
 }  // namespace
 
 Grid loadMapFile(const std::string& path, double cellSize) {
-  return parseMovingAiMap(readFile(path), path, cellSize);
+  return parseMovingAiMap(readInputFile(path), path, cellSize);
 }
 
 Scenario loadScenarioFile(const std::string& path, double cellSize) {
-  if (path.ends_with(".scen")) return parseMovingAiScen(readFile(path), path, cellSize);
+  if (path.ends_with(".scen")) return parseMovingAiScen(readInputFile(path), path, cellSize);
   if (path.ends_with(".scenario") || path.ends_with(".pbtxt")) {
-    return parseScenarioText(readFile(path), path);
+    return parseScenarioText(readInputFile(path), path);
   }
   throw InputError(path, 0, "unknown scenario format: expected a .scen, .scenario or .pbtxt file");
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {
-  errno = 0;
-  FilePtr file(std::fopen(path.c_str(), "wb"));
-  if (!file) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  const bool written = std::fwrite(text.data(), 1, text.size(), file.get()) == text.size();
-  // fclose flushes, so a full disk may only show here.
-  const int closed = std::fclose(file.release());
-  if (!written || closed != 0) {
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  }
+  writeFileAtomically(path, text);
 }
 
 }  // namespace corca::io

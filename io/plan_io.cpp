@@ -1,11 +1,14 @@
 #include "io/plan_io.h"
 
 #include <cmath>
-#include <fstream>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "common/map/input_error.h"
+#include "common/world/static_world.h"  // CorridorMap
 #include "io/config_io.h"
+#include "io/input_file.h"
+#include "io/output_file.h"
 
 namespace corca::io {
 namespace {
@@ -45,6 +48,7 @@ proto::PlanFile toPlanFile(const FleetPlan& plan, const Params& params, const Gr
   f.set_scen(scen);
   f.set_map_width(grid.width());
   f.set_map_height(grid.height());
+  f.set_map_digest(mapDigest(grid));
   *f.mutable_config() = io::toProto(params);
   *f.mutable_guidance() = toProto(plan.guidance);
   for (std::size_t i = 0; i < plan.agents.size(); ++i) {
@@ -75,18 +79,30 @@ proto::PlanFile toPlanFile(const FleetPlan& plan, const Params& params, const Gr
   return f;
 }
 
+std::uint64_t mapDigest(const Grid& grid) {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto mix = [&h](std::uint64_t byte) {
+    h ^= byte;
+    h *= 1099511628211ull;
+  };
+  for (const int v : {grid.width(), grid.height()})
+    for (int shift = 0; shift < 32; shift += 8)
+      mix((static_cast<std::uint32_t>(v) >> shift) & 0xff);
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) mix(grid.blocked(Cell{x, y}) ? 1 : 0);
+  return h == 0 ? 1 : h;
+}
+
 void writePlanFile(const std::string& path, const proto::PlanFile& plan) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out || !plan.SerializeToOstream(&out) || !out.flush()) {
-    throw std::runtime_error("cannot write plan file " + path);
-  }
+  std::string bytes;
+  if (!plan.SerializeToString(&bytes)) throw std::runtime_error("cannot write plan file " + path);
+  writeFileAtomically(path, bytes);
 }
 
 proto::PlanFile readPlanFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read file");
+  const std::string bytes = readInputFile(path);
   proto::PlanFile plan;
-  if (!plan.ParseFromIstream(&in) || plan.agents_size() == 0) {
+  if (!plan.ParseFromString(bytes) || plan.agents_size() == 0) {
     throw InputError(path, 0, "not a corca plan file");
   }
   return plan;
@@ -101,11 +117,20 @@ FleetPlan fromPlanFile(const proto::PlanFile& file, const std::string& path, con
                      "plan is for a " + std::to_string(file.map_width()) + "x" +
                          std::to_string(file.map_height()) + " map");
   }
+  if (file.map_digest() != 0 && file.map_digest() != mapDigest(grid)) {
+    throw InputError(
+        path, 0,
+        "plan is for another map named " + file.map() + " of the same size (its cells differ)");
+  }
   if (file.agents_size() != static_cast<int>(tasks.size())) {
     throw InputError(path, 0,
                      "plan has " + std::to_string(file.agents_size()) + " agents, the run has " +
                          std::to_string(tasks.size()));
   }
+  const CorridorMap corridors(grid);
+  const int corridorCount = static_cast<int>(corridors.corridors().size());
+  const double extentX = grid.width() * grid.cellSize();
+  const double extentY = grid.height() * grid.cellSize();
   FleetPlan plan;
   plan.guidance =
       GuidanceSummary{file.has_guidance(), file.guidance().solved(), file.guidance().failure(),
@@ -114,8 +139,9 @@ FleetPlan fromPlanFile(const proto::PlanFile& file, const std::string& path, con
   for (int i = 0; i < file.agents_size(); ++i) {
     const proto::AgentPlanRecord& r = file.agents(i);
     const AgentTask& task = tasks[static_cast<std::size_t>(i)];
-    if ((Vec2(r.start_x(), r.start_y()) - task.start).norm() > kSameSpot ||
-        (Vec2(r.goal_x(), r.goal_y()) - task.goal).norm() > kSameSpot) {
+    // Written as !(close) so that a NaN start or goal, whose distance is NaN, is refused too.
+    if (!((Vec2(r.start_x(), r.start_y()) - task.start).norm() <= kSameSpot) ||
+        !((Vec2(r.goal_x(), r.goal_y()) - task.goal).norm() <= kSameSpot)) {
       throw InputError(
           path, 0,
           "agent " + std::to_string(i) + ": plan start or goal differs from the scenario's");
@@ -123,14 +149,25 @@ FleetPlan fromPlanFile(const proto::PlanFile& file, const std::string& path, con
     if (r.waypoints_size() < 2 || r.waypoints_size() % 2 != 0 || r.guidance_size() % 2 != 0) {
       throw InputError(path, 0, "agent " + std::to_string(i) + ": malformed waypoints or guidance");
     }
+    const auto bad = [&](const std::string& what) {
+      return InputError(path, 0, "agent " + std::to_string(i) + ": " + what);
+    };
     AgentPlan a;
-    for (int k = 0; k + 1 < r.waypoints_size(); k += 2)
-      a.waypoints.emplace_back(r.waypoints(k), r.waypoints(k + 1));
+    for (int k = 0; k + 1 < r.waypoints_size(); k += 2) {
+      const double x = r.waypoints(k);
+      const double y = r.waypoints(k + 1);
+      // Written as !(inside) so that NaN, which compares false with everything, is refused too.
+      if (!(x >= 0.0 && x <= extentX && y >= 0.0 && y <= extentY))
+        throw bad("waypoint " + std::to_string(k / 2) + " is not a point on the map");
+      a.waypoints.emplace_back(x, y);
+    }
     for (int k = 0; k + 1 < r.guidance_size(); k += 2) {
       const Cell c{r.guidance(k), r.guidance(k + 1)};
-      if (grid.blocked(c))
-        throw InputError(path, 0,
-                         "agent " + std::to_string(i) + ": guidance crosses a blocked cell");
+      if (grid.blocked(c)) throw bad("guidance crosses a blocked cell or leaves the map");
+      // Each cell of a guidance path is its predecessor or one of its 4-neighbours.
+      if (!a.guidance.empty() &&
+          std::abs(c.x - a.guidance.back().x) + std::abs(c.y - a.guidance.back().y) > 1)
+        throw bad("guidance jumps between cells that are not neighbours");
       a.guidance.push_back(c);
     }
     for (const proto::Traversal& t : r.traversals()) {
@@ -139,10 +176,17 @@ FleetPlan fromPlanFile(const proto::PlanFile& file, const std::string& path, con
           (t.leaves_to_outside() &&
            t.last_path_index() + 1 >= static_cast<int>(a.guidance.size())) ||
           (t.enters_from_outside() && t.first_path_index() == 0)) {
-        throw InputError(
-            path, 0,
-            "agent " + std::to_string(i) + ": corridor traversal outside its guidance path");
+        throw bad("corridor traversal outside its guidance path");
       }
+      if (t.corridor() < 0 || t.corridor() >= corridorCount)
+        throw bad("corridor traversal names corridor " + std::to_string(t.corridor()) +
+                  ", the map has " + std::to_string(corridorCount));
+      if (t.direction() != 0 && t.direction() != 1)
+        throw bad("corridor traversal direction must be 0 or 1");
+      for (int k = t.first_path_index(); k <= t.last_path_index(); ++k)
+        if (corridors.corridorAt(a.guidance[static_cast<std::size_t>(k)]) != t.corridor())
+          throw bad("corridor traversal covers cells outside corridor " +
+                    std::to_string(t.corridor()));
       a.traversals.push_back(Traversal{t.corridor(), t.direction(), t.first_path_index(),
                                        t.last_path_index(), t.enters_from_outside(),
                                        t.leaves_to_outside()});

@@ -18,9 +18,14 @@ namespace corca::io {
 
 class RecordWriter {
  public:
-  RecordWriter(const std::string& path, const proto::RecordHeader& header);
+  // `shownAs`: the name errors give, when `path` is a temporary file (io/output_file.h).
+  RecordWriter(const std::string& path, const proto::RecordHeader& header,
+               const std::string& shownAs = "");
   ~RecordWriter();
   void write(const proto::RecordFrame& frame);
+  // Flushes and closes the file; throws std::runtime_error when any of it failed (a full disk).
+  // Without it the destructor still flushes, but cannot report a failure.
+  void finish();
 
  private:
   std::string path_;
@@ -40,7 +45,10 @@ struct RecordState {
 };
 
 // Calls onFrame for every frame in file order; returns the header. Throws InputError on a
-// truncated or foreign file.
+// truncated or foreign file, on a file that is not a regular file, and on a header or frame whose
+// sizes or numbers do not hold together (agent count, map size, blocked cells, goals, routes and
+// corridors on the map, positions finite and one per agent, agent ids in range): every frame
+// handed to onFrame has exactly 2 * header.agents() finite positions and header.agents() modes.
 proto::RecordHeader readRecord(const std::string& path,
                                const std::function<void(const proto::RecordFrame&)>& onFrame);
 

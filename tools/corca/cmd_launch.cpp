@@ -20,6 +20,7 @@
 #include "dds/bus_flags.h"
 #include "io/config_io.h"
 #include "io/flags/instance_flags.h"
+#include "io/flags/output_flags.h"
 #include "io/flags/param_flags.h"
 #include "io/instance.h"
 #include "io/map_files.h"
@@ -117,6 +118,12 @@ class Launch {
       throw flags::UsageError("--base diff-drive needs --clock wall");
     if (flags_.speed != 1.0 && !flags_.realtime && flags_.clock != "wall")
       throw flags::UsageError("--speed needs --realtime or --clock wall");
+    flags::checkPicturePath({"--picture", flags_.picture});
+    flags::checkOutputs(
+        {{"--record", flags_.record},
+         {"--picture", flags_.picture},
+         {"--result", flags_.resultPath}},
+        {flags_.instance.map, flags_.instance.scen, flags_.params.configPath(), flags_.plan});
     const Params params = flags_.params.resolve();
     const io::Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
     if (!flags_.plan.empty()) {

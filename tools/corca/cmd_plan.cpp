@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "io/flags/instance_flags.h"
+#include "io/flags/output_flags.h"
 #include "io/flags/param_flags.h"
 #include "io/instance.h"
 #include "io/plan_io.h"
@@ -30,6 +31,8 @@ Command addPlanCommand(CLI::App& parent) {
       ->required();
   flags->params.addTo(*c.app);
   c.run = [flags] {
+    flags::checkOutputs({{"-o", flags->out}},
+                        {flags->instance.map, flags->instance.scen, flags->params.configPath()});
     const Params params = flags->params.resolve();
     const io::Instance instance = flags->instance.load(params);
     const auto start = std::chrono::steady_clock::now();

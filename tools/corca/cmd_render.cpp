@@ -1,6 +1,7 @@
 // `corca render`: one frame of a recorded run as PNG or SVG.
 #include <cstdio>
 
+#include "io/flags/output_flags.h"
 #include "tools/corca/command.h"
 #include "tools/corca/render.h"
 
@@ -20,6 +21,8 @@ Command addRenderCommand(CLI::App& parent) {
       ->check(CLI::NonNegativeNumber);
   c.app->add_flag("!--no-trails", options->trails, "Do not draw trajectories");
   c.run = [record, out, options] {
+    flags::checkPicturePath({"-o", *out});
+    flags::checkOutputs({{"-o", *out}}, {*record});
     renderRecord(*record, *out, *options);
     std::printf("wrote %s\n", out->c_str());
     return kExitOk;

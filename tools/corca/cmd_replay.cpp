@@ -1,9 +1,10 @@
 // `corca replay`: a recorded run as one self-contained HTML page that animates it, or one frame
 // of it as a picture (the same renderer as `corca run --picture` and `corca render`).
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
+#include "io/flags/output_flags.h"
+#include "io/output_file.h"
 #include "tools/corca/command.h"
 #include "tools/corca/render.h"
 #include "tools/corca/replay_data.h"
@@ -20,11 +21,7 @@ void writeReplayPage(const std::string& record, const std::string& out,
   const std::string marker = "@@CORCA_REPLAY_DATA@@";
   const auto at = page.find(marker);
   if (at == std::string::npos) throw std::logic_error("replay viewer template lacks its marker");
-  std::ofstream file(out, std::ios::binary | std::ios::trunc);
-  if (!file) throw std::runtime_error("cannot write " + out);
-  file << page.substr(0, at) << data << page.substr(at + marker.size());
-  file.close();
-  if (!file) throw std::runtime_error("cannot write " + out);
+  io::writeFileAtomically(out, page.substr(0, at) + data + page.substr(at + marker.size()));
 }
 
 }  // namespace
@@ -51,6 +48,7 @@ Command addReplayCommand(CLI::App& parent) {
       ->check(CLI::NonNegativeNumber);
   c.app->add_flag("!--no-trails", *trails, "Picture: do not draw trajectories");
   c.run = [record, out, frame, budget, trails] {
+    flags::checkOutputs({{"-o", *out}}, {*record});
     if (out->ends_with(".png") || out->ends_with(".svg")) {
       renderRecord(*record, *out, RenderOptions{*frame, *trails});
     } else if (out->ends_with(".html") || out->ends_with(".htm")) {

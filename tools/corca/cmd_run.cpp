@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "io/flags/instance_flags.h"
+#include "io/flags/output_flags.h"
 #include "io/flags/param_flags.h"
 #include "io/map_files.h"
 #include "io/plan_io.h"
@@ -60,6 +61,13 @@ Command addRunCommand(CLI::App& parent) {
       ->check(CLI::ExistingFile);
   flags->params.addTo(*c.app);
   c.run = [flags] {
+    // Outputs first: a typo in one must not cost a whole run.
+    flags::checkPicturePath({"--picture", flags->picture});
+    flags::checkOutputs(
+        {{"--record", flags->record},
+         {"--picture", flags->picture},
+         {"--result", flags->resultPath}},
+        {flags->instance.map, flags->instance.scen, flags->params.configPath(), flags->plan});
     Params params = flags->params.resolve();
     RunOptions options;
     if (!flags->plan.empty()) {

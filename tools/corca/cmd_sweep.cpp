@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "io/flags/output_flags.h"
 #include "io/process/stop_signals.h"
 #include "tools/corca/command.h"
 #include "tools/corca/sweep/child_argv.h"
@@ -65,6 +66,12 @@ int runSweep(const SweepFlags& flags) {
     return kExitUsage;
   }
 
+  // --out is appended to (resumable), so it is not replaced atomically; but it must be writable
+  // before the first run, and must not be one of the sweep's inputs.
+  std::vector<std::string> inputs = spec.maps;
+  if (!flags.sweepFile.empty()) inputs.push_back(flags.sweepFile);
+  for (const PlannedRun& run : runs) inputs.push_back(run.scenPath);
+  flags::checkOutputs({{"--out", flags.out}}, inputs);
   const RecordedRuns recorded = readRecordedRuns(flags.out);
   for (const std::string& m : recorded.malformed)
     std::cerr << "corca sweep: " << flags.out << ":" << m << "; line ignored\n";

@@ -11,6 +11,8 @@
 
 #include "common/map/input_error.h"
 #include "common/protocol/messages.h"
+#include "io/flags/output_flags.h"
+#include "io/output_file.h"
 #include "io/record_io.h"
 
 namespace corca::cli {
@@ -68,6 +70,7 @@ Rgb modeColour(std::uint8_t mode) {
 
 void renderRecord(const std::string& recordPath, const std::string& outPath,
                   const RenderOptions& options) {
+  flags::checkPicturePath({"picture", outPath});
   std::vector<std::vector<float>> trails;
   proto::RecordFrame shown;
   bool haveFrame = false;
@@ -100,10 +103,10 @@ void renderRecord(const std::string& recordPath, const std::string& outPath,
   const double height = h * cell * scale + titleHeight;
 
   const bool svg = outPath.ends_with(".svg");
-  if (!svg && !outPath.ends_with(".png"))
-    throw std::runtime_error("picture must end in .png or .svg: " + outPath);
+  // Drawn into a temporary file and renamed once complete and checked.
+  io::OutputFile out(outPath);
   cairo_surface_t* surface =
-      svg ? cairo_svg_surface_create(outPath.c_str(), width, height)
+      svg ? cairo_svg_surface_create(out.tempPath().c_str(), width, height)
           : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(std::ceil(width)),
                                        static_cast<int>(std::ceil(height)));
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surfaceGuard(
@@ -189,11 +192,18 @@ void renderRecord(const std::string& recordPath, const std::string& outPath,
   cairo_stroke(cr);
 
   cairo_surface_flush(surface);
-  if (!svg && cairo_surface_write_to_png(surface, outPath.c_str()) != CAIRO_STATUS_SUCCESS) {
+  if (!svg && cairo_surface_write_to_png(surface, out.tempPath().c_str()) != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error("cannot write picture " + outPath);
   }
   crGuard.reset();
+  // An SVG surface writes as it goes and last when finished; its status is the only report of
+  // a failed write (a full disk, a missing directory).
+  cairo_surface_finish(surface);
+  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error("cannot write picture " + outPath + ": " +
+                             cairo_status_to_string(cairo_surface_status(surface)));
   surfaceGuard.reset();
+  out.commit();
 }
 
 }  // namespace corca::cli

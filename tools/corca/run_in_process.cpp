@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "common/engine/simulation.h"
+#include "io/output_file.h"
 #include "io/plan_io.h"
 #include "io/record_io.h"
 #include "io/result_io.h"
@@ -64,12 +65,16 @@ proto::RunResult runInProcess(const io::Instance& instance, const Params& params
   SolveTimer solveTimer;
   sim.setSolveObserver(&solveTimer);
 
+  // Written beside the target and renamed once complete: a failed run leaves no half record.
+  std::optional<io::OutputFile> recordFile;
   std::optional<io::RecordWriter> record;
   io::FrameEncoder encoder;
   if (!options.recordPath.empty()) {
-    record.emplace(options.recordPath,
+    recordFile.emplace(options.recordPath);
+    record.emplace(recordFile->tempPath(),
                    io::recordHeader(io::baseName(instance.mapPath), io::baseName(instance.scenPath),
-                                    *world, instance.scenario.agents, plan, options.recordEvery));
+                                    *world, instance.scenario.agents, plan, options.recordEvery),
+                   options.recordPath);
     record->write(encoder.encode(sim.steps(), recordedAgents(sim), sim.monitor(), fallback));
   }
 
@@ -87,6 +92,10 @@ proto::RunResult runInProcess(const io::Instance& instance, const Params& params
     if (record) encoder.noteContacts(sim.monitor());
     if (record && (sim.steps() % options.recordEvery == 0 || sim.finished()))
       record->write(encoder.encode(sim.steps(), recordedAgents(sim), sim.monitor(), fallback));
+  }
+  if (record) {
+    record->finish();
+    recordFile->commit();
   }
 
   proto::RunResult result =

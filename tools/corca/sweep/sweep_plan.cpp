@@ -12,6 +12,7 @@
 
 #include "common/config/params.h"
 #include "common/map/input_error.h"
+#include "io/input_file.h"
 
 namespace corca::cli {
 namespace {
@@ -190,6 +191,7 @@ void applySetting(SweepSpec& spec, std::string_view rawKey, std::string_view val
 }
 
 void loadSweepFile(const std::string& path, SweepSpec& spec) {
+  io::checkInputFile(path);
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open sweep file");
   std::map<std::string, int> seen;
@@ -242,6 +244,12 @@ std::vector<PlannedRun> expandSweep(const SweepSpec& spec) {
     const auto override = spec.scenPatternByStem.find(stem);
     const std::string& pattern =
         override == spec.scenPatternByStem.end() ? spec.scenPattern : override->second;
+    // Without {i} every instance would run the one scenario, and the sweep would record a single
+    // run where several were asked for.
+    if (spec.instances.size() > 1 && pattern.find("{i}") == std::string::npos)
+      throw std::invalid_argument("scenario pattern " + pattern + " has no {i}, but " +
+                                  std::to_string(spec.instances.size()) +
+                                  " instances were asked for (map " + stem + ")");
     for (int agents : spec.agents) {
       for (int instance : spec.instances) {
         const std::string scen = substitute(pattern, stem, instance);
@@ -264,6 +272,7 @@ std::vector<PlannedRun> expandSweep(const SweepSpec& spec) {
 RecordedRuns readRecordedRuns(const std::string& path) {
   RecordedRuns recorded;
   if (!std::filesystem::exists(path)) return recorded;
+  io::checkInputFile(path);  // a FIFO or device as --out would be read without end
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path);
   std::string line;

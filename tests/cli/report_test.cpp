@@ -58,11 +58,10 @@ TEST_F(ReportTest, MapfFieldsMakeTheMapfCallsTable) {
   std::ofstream(in) << line("orca-mapf", 1, true, 100, ",\"mapf_calls\":4,\"mapf_solve_ms\":2")
                     << line("orca-mapf", 2, false, 0, ",\"mapf_calls\":2,\"mapf_failed\":1")
                     << line("corca-mapf", 1, true, 80, ",\"mapf_calls\":1")
-                    << line("corca-mapf", 2, true, 90, ",\"mapf_calls\":0") << "not json\n";
+                    << line("corca-mapf", 2, true, 90, ",\"mapf_calls\":0");
   const fs::path out = dir_ / "report";
   const Output r = run("report " + in.string() + " -o " + out.string() + " --formats svg");
   ASSERT_EQ(r.code, 0) << r.text;
-  EXPECT_NE(r.text.find("mapf.jsonl:5"), std::string::npos) << r.text;  // the bad line, named
   const std::string md = slurp(out / "summary.md");
   // Ours, with the paper's value for Gap at 10 agents beside it.
   EXPECT_NE(md.find("| 10 | 3.00 (0.06) | 0.50 (0.0) |"), std::string::npos) << md;
@@ -81,6 +80,15 @@ TEST_F(ReportTest, BadInputIsOneClearError) {
   r = run("report " + junk.string() + " -o " + (dir_ / "o").string());
   EXPECT_EQ(r.code, 3) << r.text;
   EXPECT_NE(r.text.find("junk.jsonl"), std::string::npos) << r.text;
+
+  // One malformed line among good ones spoils the figures: an error naming file and line, and
+  // nothing written (tests/data/bad/cases.txt has the other kinds of bad line).
+  const fs::path mixed = dir_ / "mixed.jsonl";
+  std::ofstream(mixed) << line("orca", 1, true, 100) << "not json\n";
+  r = run("report " + mixed.string() + " -o " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 3) << r.text;
+  EXPECT_NE(r.text.find("mixed.jsonl:2:"), std::string::npos) << r.text;
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
 
   r = run("report docs/results/ablation.jsonl --algos fastest -o " + (dir_ / "o").string());
   EXPECT_EQ(r.code, 2) << r.text;

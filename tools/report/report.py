@@ -17,6 +17,7 @@ import argparse
 import json
 import math
 import os
+import stat
 import sys
 from collections import defaultdict
 
@@ -78,11 +79,59 @@ def fail(code, message):
     sys.exit(code)
 
 
+# A results file is read whole; sweeps of the paper's size are a few MB.
+MAX_RESULTS_BYTES = 1 << 30
+# Fields the report computes with, when a line has them: numbers, finite.
+NUMBER_FIELDS = ("flowtime", "makespan", "wall_s", "step_ms_mean", "step_cpu_ms_mean", "steps",
+                 "mapf_calls", "mapf_failed", "mapf_solve_ms", "mapf_agents")
+
+
+def _no_constant(name):
+    raise ValueError(f"{name} is not a number JSON allows")
+
+
+def is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def check_line(r):
+    """Why a parsed line is not a usable sweep result, or None."""
+    if not isinstance(r, dict):
+        return "not a JSON object"
+    for key in ("map", "scen", "algo"):
+        if not isinstance(r.get(key), str) or not r[key]:
+            return f'"{key}" must be a non-empty string'
+    agents = r.get("agents")
+    if not isinstance(agents, int) or isinstance(agents, bool) or agents <= 0:
+        return '"agents" must be a positive whole number'
+    if "success" in r and not isinstance(r["success"], bool):
+        return '"success" must be true or false'
+    if "sweep_status" in r and not isinstance(r["sweep_status"], str):
+        return '"sweep_status" must be a string'
+    if "instance" in r and (isinstance(r["instance"], bool) or
+                            not isinstance(r["instance"], (int, str))):
+        return '"instance" must be a number or a string'
+    for key in NUMBER_FIELDS:
+        if key in r and not is_number(r[key]):
+            return f'"{key}" must be a finite number'
+    return None
+
+
 def load(paths):
-    """Result lines keyed by run identity; a later line for the same run replaces an earlier."""
+    """Result lines keyed by run identity; a later line for the same run replaces an earlier.
+
+    Every line must be a sweep result: a malformed one (not JSON, nested beyond what the parser
+    takes, a field of the wrong type) is an error naming file and line, since figures drawn
+    without it would be silently wrong.
+    """
     runs = {}
     for path in paths:
         try:
+            st = os.stat(path)
+            if not stat.S_ISREG(st.st_mode):
+                fail(EXIT_INPUT, f"{path}: not a regular file")
+            if st.st_size > MAX_RESULTS_BYTES:
+                fail(EXIT_INPUT, f"{path}: larger than {MAX_RESULTS_BYTES} bytes")
             with open(path, encoding="utf-8") as f:
                 lines = f.readlines()
         except (OSError, UnicodeDecodeError) as e:
@@ -92,13 +141,15 @@ def load(paths):
             if not line:
                 continue
             try:
-                r = json.loads(line)
-                key = (r["map"], r["scen"], int(r["agents"]), r["algo"])
-            except (json.JSONDecodeError, KeyError, TypeError, ValueError) as e:
-                print(f"corca report: {path}:{number}: line skipped, not a sweep result ({e})",
-                      file=sys.stderr)
-                continue
-            runs[key] = r
+                r = json.loads(line, parse_constant=_no_constant)
+            except RecursionError:
+                fail(EXIT_INPUT, f"{path}:{number}: not a sweep result (JSON nested too deeply)")
+            except ValueError as e:  # json.JSONDecodeError among them
+                fail(EXIT_INPUT, f"{path}:{number}: not a sweep result ({e})")
+            problem = check_line(r)
+            if problem:
+                fail(EXIT_INPUT, f"{path}:{number}: not a sweep result ({problem})")
+            runs[(r["map"], r["scen"], r["agents"], r["algo"])] = r
     return list(runs.values())
 
 
@@ -382,3 +433,6 @@ if __name__ == "__main__":
         main()
     except OSError as e:
         fail(EXIT_RUNTIME, str(e))
+    except (RecursionError, ArithmeticError, LookupError, TypeError, ValueError) as e:
+        # The lines are checked on reading; whatever still goes wrong is one line, no traceback.
+        fail(EXIT_RUNTIME, f"internal error: {type(e).__name__}: {e}")

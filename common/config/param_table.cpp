@@ -62,7 +62,9 @@ const std::array<ParamInfo, 23> kParams = {{
      "most 1e6, so that it stays a whole number of steps",
      nullptr, 1e6},
     {"mapf_stall_window", &Params::mapfStallWindow, R::kPositive, "steps",
-     "steps of low mean speed after which an agent may start a fallback (-MAPF)"},
+     "steps of low mean speed after which an agent may start a fallback (-MAPF); at most 100000: "
+     "every agent keeps one speed per step of it",
+     nullptr, 1e5},
     {"mapf_stall_speed", &Params::mapfStallSpeed, R::kNonNegative, "m/s",
      "an agent whose mean speed over that window is below this is stalled (-MAPF); at most 100",
      nullptr, 100.0},

@@ -1,5 +1,7 @@
 #include "io/plan_io.h"
 
+#include <google/protobuf/stubs/logging.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -101,6 +103,8 @@ void writePlanFile(const std::string& path, const proto::PlanFile& plan) {
 
 proto::PlanFile readPlanFile(const std::string& path) {
   const std::string bytes = readInputFile(path);
+  // Protobuf would log a line of its own about a string field that is not UTF-8.
+  const google::protobuf::LogSilencer quiet;
   proto::PlanFile plan;
   if (!plan.ParseFromString(bytes) || plan.agents_size() == 0) {
     throw InputError(path, 0, "not a corca plan file");

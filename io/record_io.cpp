@@ -1,6 +1,7 @@
 #include "io/record_io.h"
 
 #include <google/protobuf/io/zero_copy_stream_impl.h>
+#include <google/protobuf/stubs/logging.h>
 #include <google/protobuf/util/delimited_message_util.h>
 
 #include <cmath>
@@ -147,6 +148,9 @@ void RecordState::apply(const proto::RecordFrame& frame) {
 proto::RecordHeader readRecord(const std::string& path,
                                const std::function<void(const proto::RecordFrame&)>& onFrame) {
   checkInputFile(path);
+  // A string field that is not UTF-8 fails the parse, which is our one error line; protobuf would
+  // log a line of its own about it first.
+  const google::protobuf::LogSilencer quiet;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot read file");
   google::protobuf::io::IstreamInputStream stream(&in);

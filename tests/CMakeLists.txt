@@ -139,3 +139,9 @@ endif()
 if("dds" IN_LIST CORCA_TESTS)
   add_subdirectory(interop)
 endif()
+
+# The libFuzzer targets (tests/fuzz) are built apart with clang by tools/fuzz.sh; here their
+# sources only get a layer, so that the include check holds them to the readers they fuzz.
+add_library(corca_fuzz_sources INTERFACE)
+target_link_libraries(corca_fuzz_sources INTERFACE corca_io)
+corca_layer(fuzz TARGET corca_fuzz_sources SOURCES tests/fuzz)

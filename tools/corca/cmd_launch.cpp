@@ -21,6 +21,7 @@
 #include "dds/robot_flags.h"
 #include "io/config_io.h"
 #include "io/flags/instance_flags.h"
+#include "io/flags/output_flags.h"
 #include "io/flags/param_flags.h"
 #include "io/instance.h"
 #include "io/map_files.h"
@@ -123,6 +124,12 @@ class Launch {
                               " needs --clock wall (robots are lock-step's bodies)");
     if (flags_.speed != 1.0 && !flags_.realtime && flags_.clock != "wall")
       throw flags::UsageError("--speed needs --realtime or --clock wall");
+    flags::checkPicturePath({"--picture", flags_.picture});
+    flags::checkOutputs(
+        {{"--record", flags_.record},
+         {"--picture", flags_.picture},
+         {"--result", flags_.resultPath}},
+        {flags_.instance.map, flags_.instance.scen, flags_.params.configPath(), flags_.plan});
     const Params params = flags_.params.resolve();
     const io::Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
     if (!flags_.plan.empty()) {

@@ -70,3 +70,8 @@ if(BUILD_TESTING)
 endif()
 
 corca_write_layers()
+
+# Installing and packaging (docs/deploy.md): `cmake --install`, find_package(corca), and
+# `cmake --build build --target package` for the .deb.
+include(CorcaInstall)
+include(CorcaPackage)

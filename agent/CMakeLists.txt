@@ -1,4 +1,4 @@
-add_executable(corca-agent main.cpp agent_process.cpp wall_agent.cpp)
+add_executable(corca-agent main.cpp agent_process.cpp wall_agent.cpp agent_conf.cpp)
 target_link_libraries(corca-agent PRIVATE corca_dds corca_engine corca_kinematics corca_realtime)
 corca_unity(corca-agent)
 corca_layer(agent TARGET corca-agent SOURCES agent)

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <charconv>
 
+#include "agent/agent_conf.h"
 #include "agent/agent_process.h"
 #include "common/robot/frames.h"
 #include "common/robot/ros_names.h"
@@ -63,8 +64,11 @@ int main(int argc, char** argv) {
                  "With --clock wall: seconds from a command to the base acting on it")
       ->check(CLI::Range(0.0, 0.09));
   corca::dds::addProcessFlags(app, options.process);
+  corca::agent::AgentConfFlags conf;
+  corca::agent::addAgentConfFlags(app, options, conf);
   try {
-    app.parse(argc, argv);
+    if (const auto code = corca::agent::parseAgentCommandLine(app, argc, argv, options, conf))
+      return *code;
     // The namespace every robot's topics hang from: refused here, naming it, before any DDS.
     if (const auto ns = corca::robot::normaliseNamespace(
             corca::robot::robotNamespace(options.robotNamespace, 0));

@@ -1,4 +1,4 @@
-add_executable(corca-coordinator main.cpp coordinator.cpp)
+add_executable(corca-coordinator main.cpp coordinator.cpp coordinator_conf.cpp)
 target_link_libraries(corca-coordinator PRIVATE corca_dds corca_flags corca_io)
 corca_unity(corca-coordinator)
 corca_layer(coordinator TARGET corca-coordinator SOURCES coordinator)

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "coordinator/coordinator.h"
+#include "coordinator/coordinator_conf.h"
 #include "dds/process_main.h"
 #include "io/flags/usage.h"
 
@@ -13,8 +14,11 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   options.params.addTo(app);
   corca::dds::addProcessFlags(app, options.process);
+  corca::dds::ConfFlags conf;
+  corca::dds::addConfFlags(app, conf);
   try {
-    app.parse(argc, argv);
+    if (const auto code = corca::coordinator::parseCoordinatorCommandLine(app, argc, argv, conf))
+      return *code;
   } catch (const CLI::ParseError& e) {
     return corca::flags::exitAfterParse(app, e);
   }

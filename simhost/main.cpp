@@ -4,6 +4,7 @@
 #include "common/robot/ros_names.h"
 #include "dds/process_main.h"
 #include "simhost/sim_host.h"
+#include "simhost/simhost_conf.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"corca-simhost: the clock and referee of a corca run over DDS"};
@@ -52,8 +53,11 @@ int main(int argc, char** argv) {
   app.add_option("--robot-ns", options.robotNamespace,
                  "With --clock wall: each robot's ROS 2 namespace, {id} standing for the agent");
   corca::dds::addProcessFlags(app, options.process);
+  corca::dds::ConfFlags conf;
+  corca::dds::addConfFlags(app, conf);
   try {
-    app.parse(argc, argv);
+    if (const auto code = corca::simhost::parseSimHostCommandLine(app, argc, argv, conf))
+      return *code;
     // The namespace every robot's topics hang from: refused here, naming it, before any DDS.
     if (const auto ns = corca::robot::normaliseNamespace(
             corca::robot::robotNamespace(options.robotNamespace, 0));

@@ -139,3 +139,14 @@ endif()
 if("dds" IN_LIST CORCA_TESTS)
   add_subdirectory(interop)
 endif()
+
+# The package (tests/deploy): install(), find_package(corca), the .deb and the systemd units. Not
+# in the default sets: it installs the whole build and, once per machine, makes a Debian root.
+# Its consumer project builds against an installed corca, not this tree; it is a layer here so
+# that the include check holds it to what it links there (corca::map, corca::io, corca::dds).
+add_library(corca_deploy_consumer INTERFACE)
+target_link_libraries(corca_deploy_consumer INTERFACE corca_map corca_io corca_dds)
+corca_layer(deploy_consumer TARGET corca_deploy_consumer SOURCES tests/deploy/consumer)
+if("deploy" IN_LIST CORCA_TESTS)
+  add_subdirectory(deploy)
+endif()

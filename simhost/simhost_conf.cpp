@@ -1,0 +1,26 @@
+#include "simhost/simhost_conf.h"
+
+#include "common/robot/ros_names.h"
+#include "io/proto/deploy.pb.h"
+
+namespace corca::simhost {
+
+std::optional<int> parseSimHostCommandLine(CLI::App& app, int argc, char** argv,
+                                           const dds::ConfFlags& flags) {
+  proto::SimHostConf conf;
+  const std::string why =
+      "is the plan's, which is authoritative (the coordinator's setup carries it): remove it "
+      "from the conf";
+  const dds::ConfRules rules{
+      "corca-simhost",
+      &conf,
+      {{"radius", why}, {"max_speed", why}, {"speed", why}},
+      [&](const dds::ConfFile& file) {
+        if (!file.has("robot_ns")) return;
+        const auto ns = robot::normaliseNamespace(robot::robotNamespace(conf.robot_ns(), 0));
+        if (!ns.ok()) file.fail("robot_ns", ns.error);
+      }};
+  return dds::parseWithConf(app, argc, argv, flags, rules);
+}
+
+}  // namespace corca::simhost

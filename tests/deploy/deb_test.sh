@@ -3,15 +3,16 @@
 # with `apt-get install ./corca_*.deb` into a fresh bookworm root made by debootstrap, then checks
 # what the package promises there: the service user and state directory its maintainer script
 # makes, the programs load (every shared library resolved), `corca run` solves a shipped map,
-# `corca report` draws its result with the matplotlib the package depends on, and
-# `systemd-analyze verify` accepts the installed units.
+# `corca report` draws its result with the matplotlib the package depends on,
+# `systemd-analyze verify` accepts the installed units, and the root booted as a container runs a
+# small fleet as those units (systemd-nspawn), with the in-process result.
 #
 # usage: deb_test.sh DEB [CACHE]
 # CACHE (default /var/cache/corca-testroot) keeps the debootstrapped root and the packages apt
 # downloaded, so that a machine pays for them once: each run installs into an overlay of the
 # cached root, thrown away afterwards, so every run starts from the same clean root. The mirror
 # is the first one this machine's apt uses (CORCA_DEBIAN_MIRROR overrides it). Needs root,
-# debootstrap and overlayfs; fails (never skips) when one is missing.
+# debootstrap, systemd-nspawn and overlayfs; fails (never skips) when one is missing.
 set -euo pipefail
 deb=$(realpath "$1")
 cache=${2:-/var/cache/corca-testroot}
@@ -146,4 +147,49 @@ verify=$(in_root systemd-analyze verify corca-agent@7.service corca-simhost.serv
   corca-coordinator.service 2>&1) || fail "systemd-analyze verify failed: $verify"
 [ -z "$verify" ] || fail "systemd-analyze verify warned: $verify"
 say "systemd-analyze verify"
+
+# The units run a fleet: the root boots as a container (systemd-nspawn) with a conf per service,
+# and a coordinator, a sim host and two agents, each its own hardened unit as the user corca,
+# solve the shipped room instance over DDS, the lock-step result equal to the in-process one.
+command -v systemd-nspawn >/dev/null || fail "systemd-nspawn is not installed (Debian systemd-container)"
+instance="--map $data/maps/room-32-32-4.map --scen $data/scens/room-32-32-4-random-1.scen --agents 2"
+in_root corca run $instance --algo corca --json >"$work/inprocess.json" || fail "corca run failed"
+cat >"$merged/etc/corca/coordinator.conf" <<CONF
+domain: 9
+wait_s: 60
+map: "$data/maps/room-32-32-4.map"
+scen: "$data/scens/room-32-32-4-random-1.scen"
+agents: 2
+algo: "corca"
+CONF
+printf 'domain: 9\nwait_s: 60\nresult: "result.json"\n' >"$merged/etc/corca/simhost.conf"
+for id in 0 1; do
+  printf 'domain: 9\nwait_s: 60\nsetup_cache: "/var/lib/corca/agent-%s.setup"\n' $id \
+    >"$merged/etc/corca/agent-$id.conf"
+done
+systemctl --root="$merged" enable corca-agent@0.service corca-agent@1.service \
+  corca-simhost.service corca-coordinator.service >/dev/null 2>&1 || fail "systemctl enable failed"
+mkdir -p "$merged/var/log/journal"
+for m in "$merged/var/cache/apt/archives" "$merged/dev" "$merged/proc"; do umount "$m"; done
+systemd-nspawn -D "$merged" -b --register=no --keep-unit --console=read-only \
+  >"$work/boot.log" 2>&1 &
+nspawn=$!
+result=$merged/var/lib/corca/result.json
+for _ in $(seq 1 180); do
+  [ -s "$result" ] && break
+  sleep 0.5
+done
+sleep 1
+kill -TERM "$nspawn" 2>/dev/null || true
+wait "$nspawn" || true
+journal=$(journalctl -D "$merged/var/log/journal" --no-pager -o cat -u 'corca-*' 2>&1 | tail -20)
+[ -s "$result" ] || fail "the fleet of units wrote no result; its journal: $journal"
+python3 - "$result" "$work/inprocess.json" <<'PY' || fail "the fleet's result; its journal: $journal"
+import json, sys
+fleet, local = (json.load(open(p)) for p in sys.argv[1:3])
+assert fleet["success"] and fleet["runtime"] == "dds", fleet
+for key in ("steps", "flowtime", "makespan"):
+    assert fleet[key] == local[key], (key, fleet[key], local[key])
+PY
+say "a fleet of units under systemd"
 echo "deb_test: 1 passed, 0 failed"

@@ -58,15 +58,15 @@ bool onCommandLine(int argc, const char* const* argv, const std::string& flag) {
   return false;
 }
 
-std::string shortest(double value) {
+std::string confDoubleText(double value) {
   char text[64];
   const auto end = std::to_chars(text, text + sizeof text, value).ptr;
   return std::string(text, end);
 }
 
 // A scalar field's value as the flag's text.
-std::string valueText(const google::protobuf::Message& conf, const FieldDescriptor* field,
-                      int index) {
+std::string confValueText(const google::protobuf::Message& conf, const FieldDescriptor* field,
+                          int index) {
   const auto* r = conf.GetReflection();
   const bool repeated = field->is_repeated();
   switch (field->cpp_type()) {
@@ -74,8 +74,8 @@ std::string valueText(const google::protobuf::Message& conf, const FieldDescript
       return std::to_string(repeated ? r->GetRepeatedInt32(conf, field, index)
                                      : r->GetInt32(conf, field));
     case FieldDescriptor::CPPTYPE_DOUBLE:
-      return shortest(repeated ? r->GetRepeatedDouble(conf, field, index)
-                               : r->GetDouble(conf, field));
+      return confDoubleText(repeated ? r->GetRepeatedDouble(conf, field, index)
+                                     : r->GetDouble(conf, field));
     case FieldDescriptor::CPPTYPE_STRING:
       return repeated ? r->GetRepeatedString(conf, field, index) : r->GetString(conf, field);
     case FieldDescriptor::CPPTYPE_BOOL:
@@ -89,8 +89,8 @@ std::string valueText(const google::protobuf::Message& conf, const FieldDescript
 
 // Where a CLI11 error about a flag from the conf names it: "--domain: Value 300 not in range"
 // or "... for --domain"; the longest flag that appears as a whole word.
-std::optional<std::string> flagNamed(const std::string& what,
-                                     const std::vector<std::string>& flags) {
+std::optional<std::string> confFlagNamed(const std::string& what,
+                                         const std::vector<std::string>& flags) {
   std::optional<std::string> best;
   for (const std::string& flag : flags) {
     for (auto at = what.find(flag); at != std::string::npos; at = what.find(flag, at + 1)) {
@@ -105,7 +105,7 @@ std::optional<std::string> flagNamed(const std::string& what,
 }
 
 // CLI11's text without the flag it names first ("--domain: Value ..." -> "Value ...").
-std::string withoutFlag(std::string what, const std::string& flag) {
+std::string confWithoutFlag(std::string what, const std::string& flag) {
   if (what.rfind(flag + ": ", 0) == 0) what = what.substr(flag.size() + 2);
   if (const auto nl = what.find('\n'); nl != std::string::npos) what = what.substr(0, nl);
   return what;
@@ -199,10 +199,10 @@ std::optional<int> parseWithConf(CLI::App& app, int argc, const char* const* arg
       } else if (field->is_repeated()) {
         std::string joined;
         const int n = rules.conf->GetReflection()->FieldSize(*rules.conf, field);
-        for (int i = 0; i < n; ++i) joined += (i ? "," : "") + valueText(*rules.conf, field, i);
+        for (int i = 0; i < n; ++i) joined += (i ? "," : "") + confValueText(*rules.conf, field, i);
         args.push_back(flag + "=" + joined);
       } else {
-        args.push_back(flag + "=" + valueText(*rules.conf, field, 0));
+        args.push_back(flag + "=" + confValueText(*rules.conf, field, 0));
       }
       fromConf.push_back(flag);
     }
@@ -224,7 +224,7 @@ std::optional<int> parseWithConf(CLI::App& app, int argc, const char* const* arg
       const auto* descriptor = rules.conf->GetDescriptor();
       for (int i = 0; i < descriptor->field_count(); ++i)
         keys.push_back(flagOfKey(descriptor->field(i)->name()));
-      const auto missing = flagNamed(e.what(), keys);
+      const auto missing = confFlagNamed(e.what(), keys);
       if (!missing) throw;
       std::string key = missing->substr(2);
       std::replace(key.begin(), key.end(), '-', '_');
@@ -236,14 +236,14 @@ std::optional<int> parseWithConf(CLI::App& app, int argc, const char* const* arg
                 << "\n";
       return kExitInvalidInput;
     }
-    const auto flag = e.get_exit_code() == 0 ? std::nullopt : flagNamed(e.what(), fromConf);
+    const auto flag = e.get_exit_code() == 0 ? std::nullopt : confFlagNamed(e.what(), fromConf);
     if (!flag) throw;
     const std::string key = flag->substr(2);
     std::string name = key;
     std::replace(name.begin(), name.end(), '-', '_');
     std::cerr << rules.program << ": error: "
               << InputError(file->path(), file->lineOf(name),
-                            name + ": " + withoutFlag(e.what(), *flag))
+                            name + ": " + confWithoutFlag(e.what(), *flag))
                      .what()
               << "\n";
     return kExitInvalidInput;

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <charconv>
 
+#include "agent/agent_conf.h"
 #include "agent/agent_process.h"
 #include "common/robot/frames.h"
 #include "common/robot/ros_names.h"
@@ -62,8 +63,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 0.09));
   corca::dds::addRobotFlags(app, options.robot);
   corca::dds::addProcessFlags(app, options.process);
+  corca::dds::ConfFlags conf;
+  corca::dds::addConfFlags(app, conf);
   try {
-    app.parse(argc, argv);
+    if (const auto code = corca::agent::parseAgentCommandLine(app, argc, argv, options, conf))
+      return *code;
     // The names every robot's topics hang from: refused here, naming them, before any DDS.
     try {
       corca::dds::interfaceOf(options.robot, 0);

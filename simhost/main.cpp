@@ -5,6 +5,7 @@
 #include "dds/process_main.h"
 #include "dds/robot_link.h"
 #include "simhost/sim_host.h"
+#include "simhost/simhost_conf.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"corca-simhost: the clock and referee of a corca run over DDS"};
@@ -52,8 +53,12 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   corca::dds::addRobotFlags(app, options.robot);
   corca::dds::addProcessFlags(app, options.process);
+  corca::dds::ConfFlags conf;
+  corca::dds::addConfFlags(app, conf);
   try {
-    app.parse(argc, argv);
+    if (const auto code =
+            corca::simhost::parseSimHostCommandLine(app, argc, argv, conf, options.robot))
+      return *code;
     // The names every robot's topics hang from: refused here, naming them, before any DDS.
     try {
       corca::dds::interfaceOf(options.robot, 0);

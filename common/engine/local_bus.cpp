@@ -7,6 +7,14 @@ namespace corca {
 LocalBus::LocalBus(double width, double height, double deliveryRange)
     : range_(deliveryRange), index_(width, height, deliveryRange), fallback_(deliveryRange) {}
 
+void LocalBus::setFaults(const faults::FaultSpec& spec, double dt, double maxSpeed) {
+  if (spec.none()) {
+    faulty_.reset();
+    return;
+  }
+  faulty_ = std::make_unique<FaultyDelivery>(spec, dt, maxSpeed);
+}
+
 void LocalBus::publish(const AgentState& state) {
   outbox_.push_back(state);
 }
@@ -29,6 +37,10 @@ std::span<const CorridorToken> LocalBus::tokensOf(int corridor) const {
 Grant LocalBus::evaluate(const CorridorToken& mine, std::int64_t step,
                          std::int64_t batchLimitSteps) const {
   if (mine.corridor < 0) return ClaimDigest().evaluate(mine, step, batchLimitSteps);
+  if (faulty_) {
+    const std::vector<CorridorToken> seen = faulty_->tokens(mine.agent, mine.corridor);
+    return ClaimDigest(seen, mine.corridor).evaluate(mine, step, batchLimitSteps);
+  }
   const auto c = static_cast<std::size_t>(mine.corridor);
   if (c >= digests_.size()) {
     digests_.resize(c + 1);
@@ -56,9 +68,17 @@ void LocalBus::advance() {
   for (const AgentState& s : delivered_) positions_.push_back(s.position);
   index_.rebuild(positions_);
   fallback_.advance(delivered_);
+  // Every state of a round holds for the same step, the one about to be decided.
+  if (faulty_ && !delivered_.empty())
+    faulty_->beginStep(delivered_.front().step, delivered_, tokens_);
 }
 
 void LocalBus::deliver(const Vec2& position, int self, std::vector<const AgentState*>& out) {
+  if (faulty_) {
+    faulty_->receive(self, position, fallback_);
+    faulty_->states(self, position, range_, out);
+    return;
+  }
   out.clear();
   index_.query(position, range_, -1, near_);
   std::sort(near_.begin(), near_.end());

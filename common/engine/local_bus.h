@@ -2,10 +2,13 @@
 // to agents within reach (observation range), exactly what the DDS runtime delivers.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "common/engine/fallback_bus.h"
+#include "common/engine/faulty_delivery.h"
+#include "common/faults/fault_spec.h"
 #include "common/orca/neighbour_grid.h"
 #include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
@@ -17,6 +20,11 @@ namespace corca {
 class LocalBus final : public ClaimVerdicts {
  public:
   LocalBus(double width, double height, double deliveryRange);
+
+  // From now on, agent-to-agent messages suffer `spec` in steps of `dt` (faulty_delivery.h);
+  // a spec without faults leaves the bus as it is. Before the first advance().
+  void setFaults(const faults::FaultSpec& spec, double dt, double maxSpeed);
+  const FaultyDelivery* faults() const { return faulty_.get(); }
 
   // Makes last step's publications the deliverable set and clears the outbox.
   void advance();
@@ -35,9 +43,15 @@ class LocalBus final : public ClaimVerdicts {
   Grant evaluate(const CorridorToken& mine, std::int64_t step,
                  std::int64_t batchLimitSteps) const override;
   std::optional<std::int8_t> clearingEnd(const CorridorToken& parked) const override {
+    if (faulty_) return corca::clearingEnd(parked, faulty_->tokens(parked.agent, parked.corridor));
     return corca::clearingEnd(parked, tokensOf(parked.corridor));
   }
   void deliverFallback(int self, const Vec2& position, FallbackInbox& out) const {
+    if (faulty_) {
+      faulty_->receive(self, position, fallback_);
+      faulty_->fallback(self, out);
+      return;
+    }
     fallback_.deliver(self, position, out);
   }
 
@@ -56,6 +70,9 @@ class LocalBus final : public ClaimVerdicts {
   NeighbourGrid index_;
   std::vector<int> near_;
   FallbackBus fallback_;
+  // Set only under faults; a pointer so that the const questions (evaluate, deliverFallback) can
+  // offer a receiver its step's packets the first time it asks.
+  std::unique_ptr<FaultyDelivery> faulty_;
 };
 
 // The bus of a run on `world`: states reach agents within the observation range.

@@ -22,6 +22,11 @@ class Simulation {
   Simulation(std::shared_ptr<const StaticWorld> world, const std::vector<AgentTask>& tasks,
              const FleetPlan& plan);
 
+  // Agent-to-agent messages suffer `spec` from the first step on (faulty_delivery.h); no faults
+  // leave the run as it is. Before the first step().
+  void setFaults(const faults::FaultSpec& spec) {
+    bus_.setFaults(spec, world_->params.dt, world_->params.maxSpeed);
+  }
   void step();
   bool finished() const { return monitor_.finished(); }
   std::int64_t steps() const { return step_; }

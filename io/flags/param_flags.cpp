@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "common/config/param_table.h"
+#include "common/faults/fault_parse.h"
 #include "common/map/input_error.h"
 #include "io/config_io.h"
 #include "io/flags/usage.h"
@@ -73,6 +74,30 @@ void ParamFlags::addTo(CLI::App& app) {
     std::visit([&](auto& value) { app.add_option(flagName(table[i]), value, helpText(table[i])); },
                values_[i]);
   }
+}
+
+void ParamFlags::addFaultTo(CLI::App& app) {
+  addFaultFlag(app, fault_);
+}
+
+void addFaultFlag(CLI::App& app, std::optional<std::string>& spec) {
+  app.add_option("--fault", spec,
+                 "Network faults on agent-to-agent messages, in steps: e.g. "
+                 "latency=100ms,jitter=30ms,loss=5% (docs/resilience.md) (none)")
+      ->type_name("SPEC");
+}
+
+faults::FaultSpec parseFaultFlag(const std::optional<std::string>& spec) {
+  if (!spec) return {};
+  try {
+    return faults::parseFaultSpec(*spec);
+  } catch (const faults::FaultSpecError& e) {
+    throw UsageError(std::string("--fault: ") + e.what());
+  }
+}
+
+faults::FaultSpec ParamFlags::faultSpec() const {
+  return parseFaultFlag(fault_);
 }
 
 bool ParamFlags::algorithmGiven() const {

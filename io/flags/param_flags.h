@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/config/params.h"
+#include "common/faults/fault_spec.h"
 
 namespace corca::flags {
 
@@ -20,6 +21,12 @@ class ParamFlags {
   // Throws InputError on a bad config file, UsageError on a bad flag value (named by its flag).
   Params resolve() const;
   bool algorithmGiven() const;
+  // --fault, for the commands that run agents in steps (run, sweep, launch).
+  void addFaultTo(CLI::App& app);
+  // The --fault spec (docs/resilience.md); no faults when not given. Throws UsageError naming
+  // the token that does not parse.
+  faults::FaultSpec faultSpec() const;
+  const std::optional<std::string>& faultText() const { return fault_; }
 
  private:
   // A flag's value as given, typed like its Params member (an algorithm as its name).
@@ -27,6 +34,12 @@ class ParamFlags {
                              std::optional<std::int64_t>, std::optional<std::uint32_t>>;
   std::string configPath_;
   std::vector<Value> values_;  // one per table row; sized once, so the flags' bindings hold
+  std::optional<std::string> fault_;
 };
+
+// --fault SPEC on `app`, for programs that take it without the run parameters (the DDS
+// processes); parseFaultFlag reads it as ParamFlags::faultSpec does.
+void addFaultFlag(CLI::App& app, std::optional<std::string>& spec);
+faults::FaultSpec parseFaultFlag(const std::optional<std::string>& spec);
 
 }  // namespace corca::flags

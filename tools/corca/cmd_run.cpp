@@ -59,9 +59,11 @@ Command addRunCommand(CLI::App& parent) {
                    "Use this `corca plan` file instead of planning now (its --algo unless given)")
       ->check(CLI::ExistingFile);
   flags->params.addTo(*c.app);
+  flags->params.addFaultTo(*c.app);
   c.run = [flags] {
     Params params = flags->params.resolve();
     RunOptions options;
+    options.faults = flags->params.faultSpec();
     if (!flags->plan.empty()) {
       options.plan = io::SavedPlan{flags->plan, io::readPlanFile(flags->plan)};
       const auto algo = parseAlgorithm(options.plan->file.config().algo());

@@ -36,9 +36,15 @@ struct SweepFlags {
   std::vector<std::string> scenPatterns;
   std::string out;
   std::vector<std::string> passthrough;
+  std::optional<std::string> fault;
 };
 
-int runSweep(const SweepFlags& flags) {
+int runSweep(SweepFlags flags) {
+  // Every run under the same faults: a run flag like any other.
+  if (flags.fault) {
+    flags.passthrough.push_back("--fault");
+    flags.passthrough.push_back(*flags.fault);
+  }
   SweepSpec spec;
   if (!flags.sweepFile.empty()) loadSweepFile(flags.sweepFile, spec);  // InputError: exit 3
   const std::pair<const char*, const std::optional<std::string>*> settings[] = {
@@ -173,6 +179,9 @@ Command addSweepCommand(CLI::App& parent) {
   app.add_option("--domain-base", flags->domainBase,
                  "With --runtime dds: worker k uses DDS domain base + k")
       ->check(CLI::Range(0, 200));
+  app.add_option("--fault", flags->fault,
+                 "Network faults for every run (corca run --fault; docs/resilience.md)")
+      ->type_name("SPEC");
   app.add_option("run-flags", flags->passthrough,
                  "After --: run parameters passed to every corca run (e.g. -- --radius 0.4)");
   c.run = [flags] { return runSweep(*flags); };

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "common/engine/simulation.h"
+#include "common/faults/fault_parse.h"
 #include "io/plan_io.h"
 #include "io/record_io.h"
 #include "io/result_io.h"
@@ -59,6 +60,7 @@ proto::RunResult runInProcess(const io::Instance& instance, const Params& params
   const FleetPlan plan =
       io::planInstance(*world, instance, options.plan ? &*options.plan : nullptr);
   Simulation sim(world, instance.scenario.agents, plan);
+  sim.setFaults(options.faults);
   const double planSeconds = secondsSince(planStart);
   const bool fallback = behaviourOf(params.algorithm).fallback;
   SolveTimer solveTimer;
@@ -93,6 +95,7 @@ proto::RunResult runInProcess(const io::Instance& instance, const Params& params
       io::makeResult({io::baseName(instance.mapPath), io::baseName(instance.scenPath), "inprocess"},
                      params, sim.monitor());
   result.set_plan_s(planSeconds);
+  if (!options.faults.none()) result.set_fault(faults::describe(options.faults));
   if (plan.guidance.used) {
     *result.mutable_guidance() = io::toProto(plan.guidance);
   }

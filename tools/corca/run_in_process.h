@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/config/params.h"
+#include "common/faults/fault_spec.h"
 #include "io/instance.h"
 #include "io/proto/result.pb.h"
 
@@ -15,6 +16,7 @@ struct RunOptions {
   std::string recordPath;  // empty: no record
   int recordEvery = 1;
   std::optional<io::SavedPlan> plan;  // none: plan now
+  faults::FaultSpec faults;           // on agent-to-agent messages; none by default
 };
 
 proto::RunResult runInProcess(const io::Instance& instance, const Params& params,

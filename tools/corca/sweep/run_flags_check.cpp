@@ -16,6 +16,7 @@ bool checkRunFlags(const std::vector<std::string>& args, std::ostream& err) {
   }
   flags::ParamFlags params;
   params.addTo(probe);
+  params.addFaultTo(probe);
   // CLI11 takes its arguments last first.
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
@@ -34,6 +35,7 @@ bool checkRunFlags(const std::vector<std::string>& args, std::ostream& err) {
     }
   }
   params.resolve();
+  params.faultSpec();
   return true;
 }
 

@@ -65,6 +65,7 @@ class AgentProcess {
     block_->setSolveObserver(&solveTimer_);
     book_.emplace(fleet_.world->params, fleet_.plan);
     bus_.emplace(busFor(*fleet_.world));
+    bus_->setFaults(options_.faults, fleet_.world->params.dt, fleet_.world->params.maxSpeed);
 
     idl::Ready ready;
     ready.first_agent(options_.first);
@@ -231,6 +232,11 @@ class AgentProcess {
       book_->address(block_->positions()[i], token, lastPositions_, audience);
       AddressBook::addRecipients(decisions[i].fallback, audience);
     }
+    // Under faults every state reaches every agent, whose fate then decides (faulty_delivery.h):
+    // the network knows no ranges.
+    if (bus_->faults())
+      for (std::size_t j = 0; j < fleet_.tasks.size(); ++j)
+        audience.insert(static_cast<std::int32_t>(j));
     // The block's own agents hear each other inside the process.
     audience.erase(options_.first, options_.count);
     return audience;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "common/faults/fault_spec.h"
 #include "dds/bus_flags.h"
 #include "dds/robot_link.h"
 
@@ -36,6 +37,9 @@ struct AgentOptions {
   std::string odomOrigin;
   double actuationDelay = 0.02;  // s from a command to the base acting on it
   dds::RobotInterfaceOptions robot;
+  // Lock-step only: the network faults of agent-to-agent messages, applied on receive exactly as
+  // the in-process bus applies them (common/engine/faulty_delivery.h, docs/resilience.md).
+  faults::FaultSpec faults;
 };
 
 // Runs until the sim host says stop (returns 0) or `stop` is set (returns 130). Throws

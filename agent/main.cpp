@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "agent/agent_process.h"
+#include "common/faults/fault_parse.h"
 #include "common/robot/frames.h"
 #include "common/robot/ros_names.h"
 #include "dds/process_main.h"
@@ -62,6 +63,10 @@ int main(int argc, char** argv) {
   app.add_option("--actuation-delay-s", options.actuationDelay,
                  "With --clock wall: seconds from a command to the base acting on it")
       ->check(CLI::Range(0.0, 0.09));
+  std::string fault;
+  auto* faultFlag = app.add_option(
+      "--fault", fault,
+      "Lock-step only: network faults on agent-to-agent messages, in steps (docs/resilience.md)");
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);
@@ -76,6 +81,16 @@ int main(int argc, char** argv) {
     if (idFlag->count() == 0 && idsFlag->count() == 0) throw CLI::RequiredError("--id or --ids");
     if (idsFlag->count() > 0 && !parseRange(ids, options.first, options.count))
       throw CLI::ValidationError("--ids", "expected A-B with 0 <= A <= B, got '" + ids + "'");
+    if (faultFlag->count() > 0) {
+      try {
+        options.faults = corca::faults::parseFaultSpec(fault);
+      } catch (const corca::faults::FaultSpecError& e) {
+        throw CLI::ValidationError("--fault", e.what());
+      }
+      if (!options.faults.none() && options.clock == "wall")
+        throw CLI::ValidationError("--fault",
+                                   "acts in steps: lock-step only, not with --clock wall");
+    }
     if (idFlag->count() > 0) {
       options.first = id;
       options.count = 1;

@@ -1,6 +1,7 @@
 // corca-simhost: steps the shared clock of a distributed run and prints its result.
 #include <CLI/CLI.hpp>
 
+#include "common/faults/fault_parse.h"
 #include "common/robot/ros_names.h"
 #include "dds/process_main.h"
 #include "simhost/sim_host.h"
@@ -51,9 +52,20 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--robot-ns", options.robotNamespace,
                  "With --clock wall: each robot's ROS 2 namespace, {id} standing for the agent");
+  std::string fault;
+  app.add_option("--fault", fault,
+                 "The agents' network faults (corca-agent --fault), echoed into the result");
   corca::dds::addProcessFlags(app, options.process);
   try {
     app.parse(argc, argv);
+    if (!fault.empty()) {
+      try {
+        const corca::faults::FaultSpec spec = corca::faults::parseFaultSpec(fault);
+        if (!spec.none()) options.fault = corca::faults::describe(spec);
+      } catch (const corca::faults::FaultSpecError& e) {
+        throw CLI::ValidationError("--fault", e.what());
+      }
+    }
     // The namespace every robot's topics hang from: refused here, naming it, before any DDS.
     if (const auto ns = corca::robot::normaliseNamespace(
             corca::robot::robotNamespace(options.robotNamespace, 0));

@@ -345,6 +345,7 @@ class SimHost {
     result.set_wall_s(wall);
     result.set_step_ms_mean(step > 0 ? 1e3 * wall / static_cast<double>(step) : 0.0);
     result.set_processes(static_cast<std::int32_t>(membership_->blocks().size()));
+    if (!options_.fault.empty()) result.set_fault(options_.fault);
     if (behaviourOf(fleet_.world->params.algorithm).fallback) {
       std::int64_t calls = 0, members = 0, failed = 0;
       double solveMs = 0.0;

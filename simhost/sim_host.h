@@ -37,6 +37,8 @@ struct SimHostOptions {
   // only watches their odometry (its origin at their start) for the referee.
   std::vector<std::int32_t> externalBases;
   std::string robotNamespace = "robot{id}";  // each robot's ROS 2 namespace ({id}: its agent)
+  // The agents' network faults (corca-agent --fault), echoed into the result; "" for none.
+  std::string fault;
 };
 
 // Prints the result as one JSON line on stdout (like `corca run`); returns 0 when the run was

@@ -75,5 +75,60 @@ TEST(EquivalenceBlocks, CorcaGapFourAgentsPerProcess) {
   checkLaunch(instance, 166, 4, "eq-block");
 }
 
+// Under network faults in steps (issue 22, docs/resilience.md) the DDS agents apply the same
+// fates on receive as the in-process bus: every family at 200 ms and 10% loss, and one run under
+// every kind of fault at once, blocks of agents per process included. Domains 210-216.
+const std::string kFaults = "latency=200ms,loss=10%";
+const std::string kEveryFault =
+    "seed=4,latency=100ms,jitter=100ms,loss=5%,burst=2%/30%,dup=5%,reorder=10%/200ms,"
+    "partition=20s-30s/0-5";
+
+void checkFaultyLaunch(const Instance& instance, const std::string& spec, int domain,
+                       int agentsPerProcess, const std::string& tag) {
+  DomainGuard guard(domain);
+  TempDir dir(tag);
+  if (!algoAvailable(instance.algo, dir)) GTEST_SKIP() << instance.algo << " is not built in";
+  const std::vector<std::string> fault = {"--fault", spec};
+  const Output local =
+      runToEnd(concat(concat({kCorca, "run", "--json"}, instance.args()), fault), dir, "inprocess");
+  ASSERT_EQ(local.code, 0) << local.err;
+  const auto reference = parseResult(local.out);
+  ASSERT_TRUE(reference) << local.out << local.err;
+  const Output o = runToEnd(
+      launchArgs(instance, domain,
+                 concat({"--agents-per-process", std::to_string(agentsPerProcess)}, fault)),
+      dir, "launch");
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  const auto dds = parseResult(o.out);
+  ASSERT_TRUE(dds) << o.out << o.err;
+  expectSameRun(*dds, *reference);
+  EXPECT_FALSE(reference->fault().empty());
+  EXPECT_EQ(dds->fault(), reference->fault());
+  EXPECT_TRUE(awaitDomainEmpty(domain).empty()) << describe(domainProcesses(domain));
+}
+
+class FaultyEquivalence : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(FaultyEquivalence, LaunchEqualsInProcessUnderLatencyAndLoss) {
+  Instance instance = kInstances[0];
+  instance.algo = kAlgos[GetParam()];
+  checkFaultyLaunch(instance, kFaults, 210 + static_cast<int>(GetParam()), 1,
+                    "eqf-" + instance.algo);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algos, FaultyEquivalence, ::testing::Range<std::size_t>(0, 6),
+                         [](const ::testing::TestParamInfo<std::size_t>& info) {
+                           std::string name = kAlgos[info.param];
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+TEST(FaultyEquivalenceBlocks, CorcaGapEveryFaultFourAgentsPerProcess) {
+  Instance instance = kInstances[0];
+  instance.algo = "corca";
+  checkFaultyLaunch(instance, kEveryFault, 216, 4, "eqf-block");
+}
+
 }  // namespace
 }  // namespace corca::it

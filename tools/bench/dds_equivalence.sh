@@ -6,12 +6,13 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 BIN=${1:-build}/bin/corca
 DOMAIN=${2:-70}
-printf '| map | scen | agents | algo | processes | steps | flowtime (s) | stop | DDS = in-process |\n'
-printf '|---|---|---|---|---|---|---|---|---|\n'
-compare() {  # map scen agents algo agents-per-process
-  local local_line dds_line
-  local_line=$("$BIN" run --map "$1" --scen "$2" --agents "$3" --algo "$4" --json)
-  dds_line=$("$BIN" launch --map "$1" --scen "$2" --agents "$3" --algo "$4" \
+printf '| map | scen | agents | algo | faults | processes | steps | flowtime (s) | stop | DDS = in-process |\n'
+printf '|---|---|---|---|---|---|---|---|---|---|\n'
+compare() {  # map scen agents algo agents-per-process [fault spec]
+  local local_line dds_line fault=()
+  if [[ $# -ge 6 ]]; then fault=(--fault "$6"); fi
+  local_line=$("$BIN" run --map "$1" --scen "$2" --agents "$3" --algo "$4" "${fault[@]}" --json)
+  dds_line=$("$BIN" launch --map "$1" --scen "$2" --agents "$3" --algo "$4" "${fault[@]}" \
     --agents-per-process "$5" --domain "$DOMAIN" --wait-s 60 --json || true)
   python3 - "$1" "$2" "$3" "$4" "$local_line" "$dds_line" <<'PY'
 import json, os, sys
@@ -21,9 +22,11 @@ try:
     b = json.loads(b)
 except ValueError:
     b = {}
-keys = ("steps", "flowtime", "arrivals", "stop_reason", "collisions_agent", "collisions_obstacle")
+keys = ("steps", "flowtime", "arrivals", "stop_reason", "collisions_agent", "collisions_obstacle",
+        "fault")
 same = all(a.get(k) == b.get(k) for k in keys)
-print(f"| {os.path.basename(m)} | {os.path.basename(s)} | {n} | {algo} | {b.get('processes', '-')} | "
+print(f"| {os.path.basename(m)} | {os.path.basename(s)} | {n} | {algo} | {a.get('fault', 'none')} | "
+      f"{b.get('processes', '-')} | "
       f"{a['steps']} | {a['flowtime']:.1f} | {a['stop_reason']} | {'yes' if same else 'NO'} |")
 PY
 }
@@ -41,3 +44,12 @@ compare data/maps/warehouse-20-40-10-2-1.map data/scens/warehouse-20-40-10-2-1-r
 compare data/maps/warehouse-20-40-10-2-1.map data/scens/warehouse-20-40-10-2-1-random-5.scen 20 corca 4
 compare data/maps/random-64-64-10.map data/scens/random-64-64-10-random-3.scen 30 orca-mapf 6
 compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 20 corca-mapf 5
+# Under network faults in steps (docs/resilience.md): every family at 200 ms and 10% loss, and
+# every kind of fault at once across blocks of agents.
+for algo in orca corca lns-orca corca-nodrift orca-mapf corca-mapf; do
+  compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 20 "$algo" 4 latency=200ms,loss=10%
+done
+compare data/maps/random-64-64-10.map data/scens/random-64-64-10-random-3.scen 30 corca 5 \
+  latency=200ms,loss=10%
+compare data/maps/warehouse-20-40-10-2-1.map data/scens/warehouse-20-40-10-2-1-random-2.scen 30 \
+  corca 5 seed=4,latency=100ms,jitter=100ms,loss=5%,burst=2%/30%,dup=5%,reorder=10%/200ms,partition=20s-30s/0-14

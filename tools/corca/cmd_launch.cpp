@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "common/config/behaviour.h"
+#include "common/faults/fault_parse.h"
 #include "dds/bus_flags.h"
 #include "io/config_io.h"
 #include "io/flags/instance_flags.h"
@@ -118,6 +119,13 @@ class Launch {
     if (flags_.speed != 1.0 && !flags_.realtime && flags_.clock != "wall")
       throw flags::UsageError("--speed needs --realtime or --clock wall");
     const Params params = flags_.params.resolve();
+    const faults::FaultSpec faultSpec = flags_.params.faultSpec();
+    if (!faultSpec.none() && flags_.clock == "wall")
+      throw flags::UsageError(
+          "--fault acts in steps: lock-step only (faults in wall-clock time are not built yet)");
+    // The agents apply the faults on receive; the sim host echoes them into the result.
+    std::vector<std::string> faultArgs;
+    if (!faultSpec.none()) faultArgs = {"--fault", faults::describe(faultSpec)};
     const io::Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
     if (!flags_.plan.empty()) {
       // A plan for another instance is refused here too, not after the fleet has started.
@@ -160,6 +168,7 @@ class Launch {
                                      "--record-every", std::to_string(flags_.recordEvery)});
     }
     if (flags_.tolerateLoss) simhost.push_back("--tolerate-loss");
+    simhost.insert(simhost.end(), faultArgs.begin(), faultArgs.end());
 
     // From here on Ctrl-C stops the children rather than orphaning their DDS state.
     signals_.emplace();
@@ -184,6 +193,7 @@ class Launch {
         argv.insert(argv.end(), {"--ids", block});
       if (wall)
         argv.insert(argv.end(), {"--clock", "wall", "--speed", speed, "--base", flags_.base});
+      argv.insert(argv.end(), faultArgs.begin(), faultArgs.end());
       group_.start(withBus(argv), (logs_ / ("agent-" + block + ".out")).string(),
                    (logs_ / ("agent-" + block + ".log")).string());
     }
@@ -349,6 +359,7 @@ Command addLaunchCommand(CLI::App& parent) {
                     "Keep every process's log in this directory (default: a temporary one, "
                     "removed afterwards)");
   flags->params.addTo(*c.app);
+  flags->params.addFaultTo(*c.app);
   dds::addProcessFlags(*c.app, flags->process);
   c.run = [flags] {
     Launch launch(*flags);

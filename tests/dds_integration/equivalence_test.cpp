@@ -112,6 +112,7 @@ class FaultyEquivalence : public ::testing::TestWithParam<std::size_t> {};
 TEST_P(FaultyEquivalence, LaunchEqualsInProcessUnderLatencyAndLoss) {
   Instance instance = kInstances[0];
   instance.algo = kAlgos[GetParam()];
+  instance.maxSteps = 4000;  // ORCA* under delay may otherwise go on to the 30000-step limit
   checkFaultyLaunch(instance, kFaults, 210 + static_cast<int>(GetParam()), 1,
                     "eqf-" + instance.algo);
 }

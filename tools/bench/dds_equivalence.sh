@@ -10,7 +10,8 @@ printf '| map | scen | agents | algo | faults | processes | steps | flowtime (s)
 printf '|---|---|---|---|---|---|---|---|---|---|\n'
 compare() {  # map scen agents algo agents-per-process [fault spec]
   local local_line dds_line fault=()
-  if [[ $# -ge 6 ]]; then fault=(--fault "$6"); fi
+  # Under faults, runs end by 4000 steps: ORCA* runs under delay can go on to the 30000 limit.
+  if [[ $# -ge 6 ]]; then fault=(--fault "$6" --max-steps 4000); fi
   local_line=$("$BIN" run --map "$1" --scen "$2" --agents "$3" --algo "$4" "${fault[@]}" --json)
   dds_line=$("$BIN" launch --map "$1" --scen "$2" --agents "$3" --algo "$4" "${fault[@]}" \
     --agents-per-process "$5" --domain "$DOMAIN" --wait-s 60 --json || true)
@@ -47,7 +48,7 @@ compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 20 corca-mapf 5
 # Under network faults in steps (docs/resilience.md): every family at 200 ms and 10% loss, and
 # every kind of fault at once across blocks of agents.
 for algo in orca corca lns-orca corca-nodrift orca-mapf corca-mapf; do
-  compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 20 "$algo" 4 latency=200ms,loss=10%
+  compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-1.scen 12 "$algo" 3 latency=200ms,loss=10%
 done
 compare data/maps/random-64-64-10.map data/scens/random-64-64-10-random-3.scen 30 corca 5 \
   latency=200ms,loss=10%

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "common/faults/fault_spec.h"
 #include "dds/bus_flags.h"
 #include "dds/robot_flags.h"
 
@@ -35,6 +36,9 @@ struct AgentOptions {
   // robot's start: odometry that begins at zero when it is switched on), or "x,y,yaw".
   std::string odomOrigin;
   double actuationDelay = 0.02;  // s from a command to the base acting on it
+  // Lock-step only: the network faults of agent-to-agent messages, applied on receive exactly as
+  // the in-process bus applies them (common/engine/faulty_delivery.h, docs/resilience.md).
+  faults::FaultSpec faults;
 };
 
 // Runs until the sim host says stop (returns 0) or `stop` is set (returns 130). Throws

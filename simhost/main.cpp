@@ -1,6 +1,7 @@
 // corca-simhost: steps the shared clock of a distributed run and prints its result.
 #include <CLI/CLI.hpp>
 
+#include "common/faults/fault_parse.h"
 #include "common/robot/ros_names.h"
 #include "dds/process_main.h"
 #include "dds/robot_link.h"
@@ -52,6 +53,9 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::NonNegativeNumber);
   corca::dds::addRobotFlags(app, options.robot);
+  std::string fault;
+  app.add_option("--fault", fault,
+                 "The agents' network faults (corca-agent --fault), echoed into the result");
   corca::dds::addProcessFlags(app, options.process);
   corca::dds::ConfFlags conf;
   corca::dds::addConfFlags(app, conf);
@@ -64,6 +68,14 @@ int main(int argc, char** argv) {
       corca::dds::interfaceOf(options.robot, 0);
     } catch (const corca::dds::BadRobotInterface& e) {
       throw CLI::ValidationError(e.what());
+    }
+    if (!fault.empty()) {
+      try {
+        const corca::faults::FaultSpec spec = corca::faults::parseFaultSpec(fault);
+        if (!spec.none()) options.fault = corca::faults::describe(spec);
+      } catch (const corca::faults::FaultSpecError& e) {
+        throw CLI::ValidationError("--fault", e.what());
+      }
     }
     if (app.count("--speed") > 0 && !options.realtime && options.clock != "wall")
       throw CLI::ValidationError("--speed", "needs --realtime or --clock wall");

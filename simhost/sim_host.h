@@ -38,6 +38,8 @@ struct SimHostOptions {
   // only watches their odometry (its origin at their start) for the referee.
   std::vector<std::int32_t> externalBases;
   dds::RobotFlags robot;  // the robots' ROS 2 interface, as their agents have it
+  // The agents' network faults (corca-agent --fault), echoed into the result; "" for none.
+  std::string fault;
 };
 
 // Prints the result as one JSON line on stdout (like `corca run`); returns 0 when the run was

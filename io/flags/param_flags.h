@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/config/params.h"
+#include "common/faults/fault_spec.h"
 
 namespace corca::flags {
 
@@ -22,6 +23,12 @@ class ParamFlags {
   bool algorithmGiven() const;
   // The --config file, empty when none: an input that no output may replace.
   const std::string& configPath() const { return configPath_; }
+  // --fault, for the commands that run agents in steps (run, sweep, launch).
+  void addFaultTo(CLI::App& app);
+  // The --fault spec (docs/resilience.md); no faults when not given. Throws UsageError naming
+  // the token that does not parse.
+  faults::FaultSpec faultSpec() const;
+  const std::optional<std::string>& faultText() const { return fault_; }
 
  private:
   // A flag's value as given, typed like its Params member (an algorithm as its name).
@@ -29,6 +36,12 @@ class ParamFlags {
                              std::optional<std::int64_t>, std::optional<std::uint32_t>>;
   std::string configPath_;
   std::vector<Value> values_;  // one per table row; sized once, so the flags' bindings hold
+  std::optional<std::string> fault_;
 };
+
+// --fault SPEC on `app`, for programs that take it without the run parameters (the DDS
+// processes); parseFaultFlag reads it as ParamFlags::faultSpec does.
+void addFaultFlag(CLI::App& app, std::optional<std::string>& spec);
+faults::FaultSpec parseFaultFlag(const std::optional<std::string>& spec);
 
 }  // namespace corca::flags

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "common/config/behaviour.h"
+#include "common/faults/fault_parse.h"
 #include "dds/bus_flags.h"
 #include "dds/robot_flags.h"
 #include "io/config_io.h"
@@ -131,6 +132,13 @@ class Launch {
          {"--result", flags_.resultPath}},
         {flags_.instance.map, flags_.instance.scen, flags_.params.configPath(), flags_.plan});
     const Params params = flags_.params.resolve();
+    const faults::FaultSpec faultSpec = flags_.params.faultSpec();
+    if (!faultSpec.none() && flags_.clock == "wall")
+      throw flags::UsageError(
+          "--fault acts in steps: lock-step only (faults in wall-clock time are not built yet)");
+    // The agents apply the faults on receive; the sim host echoes them into the result.
+    std::vector<std::string> faultArgs;
+    if (!faultSpec.none()) faultArgs = {"--fault", faults::describe(faultSpec)};
     const io::Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS
     if (!flags_.plan.empty()) {
       // A plan for another instance is refused here too, not after the fleet has started.
@@ -176,6 +184,7 @@ class Launch {
                                      "--record-every", std::to_string(flags_.recordEvery)});
     }
     if (flags_.tolerateLoss) simhost.push_back("--tolerate-loss");
+    simhost.insert(simhost.end(), faultArgs.begin(), faultArgs.end());
 
     // From here on Ctrl-C stops the children rather than orphaning their DDS state.
     signals_.emplace();
@@ -202,6 +211,7 @@ class Launch {
         argv.insert(argv.end(), {"--clock", "wall", "--speed", speed, "--base", flags_.base});
         argv.insert(argv.end(), robotArgs.begin(), robotArgs.end());
       }
+      argv.insert(argv.end(), faultArgs.begin(), faultArgs.end());
       group_.start(withBus(argv), (logs_ / ("agent-" + block + ".out")).string(),
                    (logs_ / ("agent-" + block + ".log")).string());
     }
@@ -368,6 +378,7 @@ Command addLaunchCommand(CLI::App& parent) {
                     "removed afterwards)");
   flags->params.addTo(*c.app);
   dds::addRobotFlags(*c.app, flags->robot);
+  flags->params.addFaultTo(*c.app);
   dds::addProcessFlags(*c.app, flags->process);
   c.run = [flags] {
     Launch launch(*flags);

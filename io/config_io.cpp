@@ -56,6 +56,9 @@ proto::Config toProto(const Params& p) {
           using T = std::decay_t<decltype(v)>;
           if constexpr (std::is_same_v<T, Algorithm>) {
             r->SetString(&c, field, algorithmName(v));
+          } else if constexpr (std::is_same_v<T, std::optional<TokenProtocol>>) {
+            // Unset stays unset: which protocol that means is the runtime's (its clock's).
+            if (v) r->SetString(&c, field, tokenProtocolName(*v));
           } else if constexpr (std::is_same_v<T, std::optional<double>>) {
             // Results say what the run used, not that it was left to the algorithm.
             r->SetDouble(&c, field, v ? *v : info.unset(p));
@@ -86,6 +89,14 @@ Params applyConfig(const proto::Config& c, Params p, const std::string& source) 
             const auto algo = parseAlgorithm(name);
             if (!algo) throw InputError(source, 0, "algo: unknown algorithm '" + name + "'");
             v = *algo;
+          } else if constexpr (std::is_same_v<T, std::optional<TokenProtocol>>) {
+            const std::string name = r->GetString(c, field);
+            const auto protocol = parseTokenProtocol(name);
+            if (!protocol)
+              throw InputError(source, 0,
+                               "token_protocol: unknown token protocol '" + name + "' (one of " +
+                                   tokenProtocolNames() + ")");
+            v = *protocol;
           } else if constexpr (std::is_same_v<T, std::optional<double>> ||
                                std::is_same_v<T, double>) {
             v = r->GetDouble(c, field);

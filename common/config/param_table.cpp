@@ -15,7 +15,7 @@ double defaultWallHorizonOf(const Params& p) {
 using R = ParamRange;
 
 // In the order of Params, which is the order checkParams reports the first violation in.
-const std::array<ParamInfo, 23> kParams = {{
+const std::array<ParamInfo, 24> kParams = {{
     {"algo", &Params::algorithm, R::kAlgorithm, "", "the algorithm"},
     {"radius", &Params::radius, R::kPositive, "m",
      "true agent radius: collisions are judged with it"},
@@ -58,6 +58,8 @@ const std::array<ParamInfo, 23> kParams = {{
      "the run ends stalled (stop_reason \"stalled\") below this mean speed"},
     {"cell_size", &Params::cellSize, R::kPositive, "m", "metres per grid cell"},
     {"seed", &Params::seed, R::kAny, "", "seed for everything random"},
+    {"token_protocol", &Params::tokenProtocol, R::kTokenProtocol, "",
+     "corridor tokens; unset: step in lock-step runs, handshake on the wall clock"},
 }};
 
 std::string numberText(double v) {
@@ -82,6 +84,7 @@ std::optional<std::string> outside(double v, bool real, ParamRange range) {
       return "must be in (0, 1)";
     case R::kAny:
     case R::kAlgorithm:
+    case R::kTokenProtocol:
       return std::nullopt;
   }
   return std::nullopt;
@@ -112,6 +115,8 @@ std::string rangeText(const ParamInfo& info) {
       return "in (0, 1)";
     case R::kAlgorithm:
       return algorithmNames();
+    case R::kTokenProtocol:
+      return tokenProtocolNames();
   }
   return "any";
 }
@@ -123,6 +128,8 @@ std::string valueText(const Params& p, const ParamInfo& info) {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, Algorithm>) {
           return algorithmName(v);
+        } else if constexpr (std::is_same_v<T, std::optional<TokenProtocol>>) {
+          return v ? tokenProtocolName(*v) : "unset";
         } else if constexpr (std::is_same_v<T, std::optional<double>>) {
           return v ? numberText(*v) : "unset";
         } else if constexpr (std::is_floating_point_v<T>) {
@@ -141,6 +148,8 @@ std::optional<std::string> checkParam(const Params& p, const ParamInfo& info) {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, Algorithm>) {
           return std::nullopt;  // the enum holds only valid names
+        } else if constexpr (std::is_same_v<T, std::optional<TokenProtocol>>) {
+          return std::nullopt;  // likewise
         } else if constexpr (std::is_same_v<T, std::optional<double>>) {
           return outside(v ? *v : info.unset(p), true, info.range);
         } else {

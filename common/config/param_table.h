@@ -22,11 +22,14 @@ enum class ParamRange {
   kNonNegative,  // finite and zero or above
   kOpenUnit,     // finite and strictly between 0 and 1
   kAlgorithm,    // one of algorithmNames()
+  // one of tokenProtocolNames(), or unset
+  kTokenProtocol,
 };
 
 using ParamMember =
     std::variant<Algorithm Params::*, double Params::*, std::optional<double> Params::*,
-                 int Params::*, std::int64_t Params::*, std::uint32_t Params::*>;
+                 int Params::*, std::int64_t Params::*, std::uint32_t Params::*,
+                 std::optional<TokenProtocol> Params::*>;
 
 struct ParamInfo {
   const char* name;  // the config field, snake_case; the flag is --name with '-' for '_'

@@ -17,7 +17,31 @@ constexpr std::array<std::pair<Algorithm, const char*>, 6> kAlgorithmNames = {{
     {Algorithm::kCorcaNoDrift, "corca-nodrift"},
 }};
 
+constexpr std::array<std::pair<TokenProtocol, const char*>, 2> kTokenProtocolNames = {{
+    {TokenProtocol::kStep, "step"},
+    {TokenProtocol::kHandshake, "handshake"},
+}};
+
 }  // namespace
+
+const char* tokenProtocolName(TokenProtocol t) {
+  for (const auto& [protocol, name] : kTokenProtocolNames)
+    if (protocol == t) return name;
+  return "unknown";
+}
+
+std::optional<TokenProtocol> parseTokenProtocol(const std::string& name) {
+  for (const auto& [protocol, n] : kTokenProtocolNames)
+    if (name == n) return protocol;
+  return std::nullopt;
+}
+
+std::string tokenProtocolNames() {
+  std::string names;
+  for (const auto& [protocol, name] : kTokenProtocolNames)
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
+}
 
 const char* algorithmName(Algorithm a) {
   for (const auto& [algo, name] : kAlgorithmNames)

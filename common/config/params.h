@@ -24,6 +24,15 @@ std::string algorithmNames();
 // no velocity that enters (docs/benchmarks.md, the wall horizon section).
 double defaultWallHorizon(Algorithm a);
 
+// How agents agree on corridors (docs/corridor-tokens.md): the step rule, which needs every token
+// of step k seen at step k+1 and takes silence for release, or the delay-proof handshake.
+enum class TokenProtocol { kStep, kHandshake };
+
+const char* tokenProtocolName(TokenProtocol t);
+std::optional<TokenProtocol> parseTokenProtocol(const std::string& name);
+// Every token protocol's name, comma-separated, in the order of the enum.
+std::string tokenProtocolNames();
+
 struct Params {
   Algorithm algorithm = Algorithm::kOrca;
 
@@ -67,11 +76,18 @@ struct Params {
 
   std::uint32_t seed = 1;
 
+  // The corridor-token protocol; unset means the clock's: the step rule in lock-step runs, the
+  // handshake on the wall clock (tokenProtocolOr).
+  std::optional<TokenProtocol> tokenProtocol;
+
   double velocityRadius() const { return radius + safetyMargin; }
   // The corridor batch limit in steps: how long an opposite claim may wait while a stream joins,
   // and how long an agent back out of its goal's corridor defers its claim.
   std::int64_t corridorBatchLimitSteps() const {
     return static_cast<std::int64_t>(corridorBatchLimit / dt);
+  }
+  TokenProtocol tokenProtocolOr(TokenProtocol clockDefault) const {
+    return tokenProtocol.value_or(clockDefault);
   }
   double wallHorizon() const { return timeHorizonObst.value_or(defaultWallHorizon(algorithm)); }
 };

@@ -24,6 +24,14 @@ AgentBlock::AgentBlock(std::shared_ptr<const StaticWorld> world,
     initial.waypoint = tasks[i].goal;
     decisions_.push_back(initial);
   }
+  if (world_->params.tokenProtocolOr(TokenProtocol::kStep) == TokenProtocol::kHandshake)
+    useHandshakes(plan);
+}
+
+void AgentBlock::useHandshakes(const FleetPlan& plan) {
+  if (!behaviourOf(world_->params.algorithm).dependencies || handshaking_) return;
+  handshaking_ = true;
+  for (Agent& a : agents_) a.useHandshakes(AgentHandshakes(a.id(), plan.dependencyGroups));
 }
 
 void AgentBlock::resume(const std::vector<Vec2>& fleetPositions) {
@@ -76,6 +84,7 @@ void AgentBlock::publishTo(LocalBus& bus, std::int64_t step) {
     if (decisions_[i].token) bus.publish(*decisions_[i].token);
     bus.publish(decisions_[i].fallback);
   }
+  for (const HandshakeToken& t : handshakeOut_) bus.publish(t);
 }
 
 FallbackStats AgentBlock::fallbackStats() const {
@@ -116,7 +125,14 @@ void AgentBlock::sense(std::size_t local, const Vec2& position) {
 }
 
 void AgentBlock::decide(std::int64_t step, LocalBus& bus) {
+  handshakeOut_.clear();
   for (std::size_t i = 0; i < agents_.size(); ++i) {
+    // A handshake cycle: what arrived, then the tracker's intents (in decide), then publish.
+    AgentHandshakes* handshakes = agents_[i].handshakes();
+    if (handshakes) {
+      bus.deliverHandshakes(agents_[i].id(), handshakes->corridors(), handshakeIn_);
+      for (const HandshakeToken* t : handshakeIn_) handshakes->receive(*t);
+    }
     bus.deliver(positions_[i], agents_[i].id(), inbox_.states);
     inbox_.claims = agents_[i].corridorToHear() >= 0 ? &bus : nullptr;
     bus.deliverFallback(agents_[i].id(), positions_[i], inbox_.fallback);
@@ -134,6 +150,8 @@ void AgentBlock::decide(std::int64_t step, LocalBus& bus) {
     }
     if (const FallbackController* f = agents_[i].fallback(); f && f->timedOut())
       timedOutGroups_.emplace(f->timedOut()->initiator, f->timedOut()->requestStep);
+    if (handshakes)
+      for (HandshakeToken& t : handshakes->publish()) handshakeOut_.push_back(std::move(t));
   }
 }
 

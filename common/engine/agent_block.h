@@ -56,6 +56,13 @@ class AgentBlock {
   // its ORCA); none for a holonomic base.
   void limitVelocities(std::size_t local, std::vector<HalfPlane> trackable);
 
+  // Every hosted agent runs the corridor handshake instead of the step rule, its groups taken
+  // from `plan` (FleetPlan::dependencyGroups). Lock-step blocks do so from the constructor when
+  // the parameters ask for it; a wall-clock runtime calls it for its clock's default. Before the
+  // first step only; nothing for algorithms without corridor dependencies.
+  void useHandshakes(const FleetPlan& plan);
+  bool handshaking() const { return handshaking_; }
+
   // A restarted process takes its agents back where the rest of the fleet last saw them
   // (`fleetPositions`, indexed by agent id), standing still, each on its route leg nearest to
   // there. Their memory (tokens, drift, fallback) starts afresh, as at the start of a run.
@@ -64,6 +71,9 @@ class AgentBlock {
   // What the block publishes after `step` (0: the initial states, before any move).
   std::vector<AgentState> states(std::int64_t step) const;
   std::vector<CorridorToken> tokens() const;
+  // The handshake tokens the hosted agents published with their last decisions (none under the
+  // step rule), ascending by agent then corridor.
+  const std::vector<HandshakeToken>& handshakeTokens() const { return handshakeOut_; }
   // Moves the fallback messages of the last decisions into the bus.
   void publishTo(LocalBus& bus, std::int64_t step);
 
@@ -94,6 +104,9 @@ class AgentBlock {
   std::vector<Decision> decisions_;
   std::vector<std::vector<HalfPlane>> trackable_;  // per agent; empty: holonomic
   Inbox inbox_;
+  bool handshaking_ = false;
+  std::vector<HandshakeToken> handshakeOut_;
+  std::vector<const HandshakeToken*> handshakeIn_;  // scratch
   SolveObserver* observer_ = nullptr;
   std::set<std::pair<std::int32_t, std::int64_t>> timedOutGroups_;
 };

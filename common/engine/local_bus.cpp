@@ -56,6 +56,7 @@ void LocalBus::advance() {
   for (const AgentState& s : delivered_) positions_.push_back(s.position);
   index_.rebuild(positions_);
   fallback_.advance(delivered_);
+  handshakes_.advance();
 }
 
 void LocalBus::deliver(const Vec2& position, int self, std::vector<const AgentState*>& out) {

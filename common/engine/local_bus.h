@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/engine/fallback_bus.h"
+#include "common/engine/handshake_channel.h"
 #include "common/orca/neighbour_grid.h"
 #include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
@@ -40,6 +41,13 @@ class LocalBus final : public ClaimVerdicts {
   void deliverFallback(int self, const Vec2& position, FallbackInbox& out) const {
     fallback_.deliver(self, position, out);
   }
+  // Corridor handshake tokens (token_protocol handshake): to every other member of the group of
+  // their corridor, at the next step (handshake_channel.h).
+  void publish(HandshakeToken token) { handshakes_.publish(std::move(token)); }
+  void deliverHandshakes(std::int32_t self, std::span<const std::int32_t> corridors,
+                         std::vector<const HandshakeToken*>& out) const {
+    handshakes_.deliver(self, corridors, out);
+  }
 
  private:
   double range_;
@@ -56,6 +64,7 @@ class LocalBus final : public ClaimVerdicts {
   NeighbourGrid index_;
   std::vector<int> near_;
   FallbackBus fallback_;
+  HandshakeChannel handshakes_;
 };
 
 // The bus of a run on `world`: states reach agents within the observation range.

@@ -107,10 +107,14 @@ std::vector<int> RunMonitor::agentsInContact() const {
   return agents;
 }
 
-void RunMonitor::observeTokens(const std::vector<CorridorToken>& tokens) {
+void RunMonitor::observeTokens(const std::vector<CorridorToken>& tokens,
+                               const std::vector<HandshakeToken>& handshakes) {
   scratchInside_.clear();
   for (const CorridorToken& t : tokens)
     if (t.status == TokenStatus::kEntered)
+      scratchInside_.emplace_back(t.corridor, 1 << (t.direction & 1));
+  for (const HandshakeToken& t : handshakes)
+    if (t.status == HandshakeStatus::kGranted || t.status == HandshakeStatus::kInside)
       scratchInside_.emplace_back(t.corridor, 1 << (t.direction & 1));
   std::sort(scratchInside_.begin(), scratchInside_.end());
   for (std::size_t i = 0; i < scratchInside_.size();) {

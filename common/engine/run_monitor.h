@@ -15,6 +15,7 @@
 #include "common/map/grid.h"
 #include "common/orca/neighbour_grid.h"
 #include "common/protocol/corridor_token.h"
+#include "common/protocol/token_handshake.h"
 
 namespace corca {
 
@@ -39,7 +40,10 @@ class RunMonitor {
   // The corridor tokens the agents published with the decisions of the step just observed: a
   // corridor with agents inside in both directions is a breach of the token protocol's guarantee
   // (docs/corridor-tokens.md), counted once per corridor and step, from the first step on.
-  void observeTokens(const std::vector<CorridorToken>& tokens);
+  // Under the handshake its tokens count too: a corridor with agents granted or inside in both
+  // directions by `handshakes`, or inside by `tokens`, is one breach per step.
+  void observeTokens(const std::vector<CorridorToken>& tokens,
+                     const std::vector<HandshakeToken>& handshakes = {});
   // Corridor-steps with both directions inside (RunResult.corridor_conflicts; must be 0).
   std::int64_t corridorConflicts() const { return corridorConflicts_; }
 

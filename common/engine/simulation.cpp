@@ -27,7 +27,7 @@ void Simulation::step() {
   fleet_.step(step_, bus_);
   ++step_;
   fleet_.publishTo(bus_, step_);
-  monitor_.observeTokens(fleet_.tokens());
+  monitor_.observeTokens(fleet_.tokens(), fleet_.handshakeTokens());
   monitor_.observe(step_, fleet_.positions(), fleet_.velocities());
 }
 

@@ -71,6 +71,13 @@ class Agent {
   // The corridor whose tokens to deliver next step (-1: none).
   int corridorToHear() const { return corridors_.corridorToHear(); }
   const CorridorTracker& corridorTracker() const { return corridors_; }
+  // Under the handshake (token_protocol handshake): its corridor handshakes, which the tracker
+  // drives and the runtime wires to the bus; nullptr under the step rule.
+  void useHandshakes(AgentHandshakes handshakes) {
+    corridors_.useHandshakes(std::move(handshakes));
+  }
+  AgentHandshakes* handshakes() { return corridors_.handshakes(); }
+  const AgentHandshakes* handshakes() const { return corridors_.handshakes(); }
   // A restarted agent process knows its plan but not how far along it was: continue from the
   // route leg nearest to `position` instead of going back to the start, with the corridors
   // behind it done.

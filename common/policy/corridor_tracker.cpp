@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/protocol/handshake_layer.h"
+
 namespace corca {
 
 CorridorTracker::Leg CorridorTracker::Leg::planned(const Traversal& t,
@@ -141,6 +143,7 @@ std::optional<ObstacleSegment> CorridorTracker::mouth(const Grid& grid) const {
 }
 
 void CorridorTracker::insertLeg(std::size_t at, Leg leg) {
+  if (handshakes_ && next_ < legs_.size()) releaseHandshake(legs_[next_].traversal.corridor);
   legs_.insert(legs_.begin() + static_cast<std::ptrdiff_t>(at), std::move(leg));
   next_ = at;
   phase_ = Phase::kIdle;
@@ -174,6 +177,7 @@ bool CorridorTracker::stillInTheMouth(Cell cell) const {
 }
 
 void CorridorTracker::finishTraversal() {
+  if (handshakes_) releaseHandshake(legs_[next_].traversal.corridor);
   ++next_;
   phase_ = Phase::kIdle;
   granted_ = false;
@@ -215,11 +219,16 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
                                                  const ClaimVerdicts* claims,
                                                  const std::vector<const AgentState*>& neighbours) {
   if (!prepared_) prepare(world);
+  // Under the handshake the other direction is the handshake's; the same-direction order and the
+  // parked rules come from the group's newest tokens instead of this step's delivery.
+  std::optional<HandshakeLayer> layer;
+  if (handshakes_) claims = &layer.emplace(*handshakes_);
   // Parked at its goal, the end of its route, an agent travels through no corridor any more:
   // one it still had to claim was passed on the way unnoticed (swept through). Holding it, or a
   // grant for it, would lock others out for good. Clearing out of the goal's corridor starts
   // from the goal itself and goes on.
   if (parkedAtGoal && !(next_ < legs_.size() && legs_[next_].kind == Kind::kClearing)) {
+    if (handshakes_ && next_ < legs_.size()) releaseHandshake(legs_[next_].traversal.corridor);
     next_ = legs_.size();
     phase_ = Phase::kIdle;
     granted_ = false;
@@ -232,13 +241,20 @@ CorridorTracker::Outcome CorridorTracker::update(const StaticWorld& world, std::
   // chain: the plan's last legs, a manoeuvre of the goal's corridor started after them, and the
   // next manoeuvre (the way back in) should that one end in the same step.
   constexpr int kRounds = 3;
+  Outcome outcome;
   for (int round = 0; round < kRounds; ++round) {
     if (next_ >= legs_.size())
-      if (auto held = holdGoalCorridor(world, step, position, cell, claims, neighbours))
-        return *held;
-    if (auto outcome = advance(world, step, position, cell, claims, neighbours)) return *outcome;
+      if (auto held = holdGoalCorridor(world, step, position, cell, claims, neighbours)) {
+        outcome = *held;
+        break;
+      }
+    if (auto advanced = advance(world, step, position, cell, claims, neighbours)) {
+      outcome = *advanced;
+      break;
+    }
   }
-  return {};
+  if (handshakes_) settleHandshakes();
+  return outcome;
 }
 
 std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
@@ -269,6 +285,7 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
         if (!inside && !approaching(world, position, neighbours)) return Outcome{};
         phase_ = Phase::kClaiming;
         claimStep_ = step + stepsToArrive(world, position);
+        syncClaim();
         // Nobody has seen the claim yet: keep going; the verdict comes with next step's tokens.
         return Outcome{token(TokenStatus::kClaim), false, {}, {}};
       case Phase::kClaiming: {
@@ -288,9 +305,11 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
           const std::int64_t batchLimit = world.params.corridorBatchLimitSteps();
           // No tokens at all is an empty digest: nobody else claims.
           const CorridorToken mine = token(TokenStatus::kClaim);
+          syncClaim();
           const Grant verdict = claims ? claims->evaluate(mine, step, batchLimit)
                                        : ClaimDigest().evaluate(mine, step, batchLimit);
-          granted_ = verdict == Grant::kGo;
+          // Under the handshake a kGo of the same-direction layer only lets it ask for the grant.
+          granted_ = verdict == Grant::kGo && (!handshakes_ || takeGrant());
           // The granted block below takes the agent's distance now as the first to beat.
           if (granted_) grantBest_ = std::numeric_limits<double>::infinity();
           // Away from the corridor (queueing behind the waiting ones, the temporary expansion)
@@ -299,8 +318,11 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
           // buried there would hold everyone back for as long as it takes to work its way out.
           // Re-dated after the verdict, so that it is judged by the claim everyone saw.
           if (!granted_)
-            if (const std::int64_t away = stepsToArrive(world, position); away > 0)
+            if (const std::int64_t away = stepsToArrive(world, position);
+                away > 0 && !(handshakes_ && !redateUnderHandshake(step + away))) {
               claimStep_ = step + away;
+              syncClaim();
+            }
         }
         if (leg.kind == Kind::kClearing) {
           if (!granted_) return Outcome{token(TokenStatus::kClaim), false, {}, {}};
@@ -329,10 +351,15 @@ std::optional<CorridorTracker::Outcome> CorridorTracker::advance(
             return Outcome{token(TokenStatus::kGranted), false, {}, {}};
           granted_ = false;
           claimStep_ = step + stepsToArrive(world, position);
+          if (handshakes_) {
+            releaseHandshake(t.corridor);
+            syncClaim();
+          }
         }
         return Outcome{token(TokenStatus::kClaim), true, mouth(world.grid), {}};
       }
       case Phase::kInside:
+        if (handshakes_ && (inside || stillInTheMouth(cell))) holdInside();
         if (inside) {
           std::optional<Vec2> out;
           if (leg.kind == Kind::kClearing) out = world.grid.centre(*leg.exitSide);

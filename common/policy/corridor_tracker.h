@@ -12,6 +12,7 @@
 
 #include "common/orca/obstacle_segments.h"
 #include "common/plan/agent_plan.h"
+#include "common/protocol/agent_handshakes.h"
 #include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/messages.h"
@@ -35,6 +36,15 @@ class CorridorTracker {
   Outcome update(const StaticWorld& world, std::int64_t step, const Vec2& position,
                  bool parkedAtGoal, const ClaimVerdicts* claims,
                  const std::vector<const AgentState*>& neighbours);
+
+  // Under the handshake (token_protocol handshake, docs/corridor-tokens.md, "How the tracker
+  // drives the handshake"): the agent's corridor handshakes, built from the plan's groups, which
+  // update() drives from then on (claim, grant, entered, release, leave) instead of asking
+  // ClaimVerdicts for the other direction; its runtime feeds them tokens and publishes theirs.
+  // Before the first update(): an agent that starts inside holds its corridor from the start.
+  void useHandshakes(AgentHandshakes handshakes);
+  AgentHandshakes* handshakes() { return handshakes_ ? &*handshakes_ : nullptr; }
+  const AgentHandshakes* handshakes() const { return handshakes_ ? &*handshakes_ : nullptr; }
 
   // A restarted agent at `position`: progress is where its guidance path passes nearest, the
   // corridors behind that are done, and one it stands in is held ahead of every claim, as at
@@ -154,6 +164,29 @@ class CorridorTracker {
   void trackProgress(Cell cell);
   std::optional<ObstacleSegment> mouth(const Grid& grid) const;
 
+  // The handshake side (corridor_tracker_handshake.cpp); all no-ops without handshakes.
+  CorridorHandshake* handshakeOf(int corridor);
+  // The current leg's handshake claims what the tracker claims: its direction, dated claimStep_;
+  // a claim dated afresh is a new claim. Nothing while it holds the grant or is inside.
+  void syncClaim();
+  // The grant for the current leg's claim, when the same-direction layer has let it ask.
+  bool takeGrant();
+  // Inside the current leg's corridor: entered by its grant, or, found inside without one (pushed
+  // in, or taken there by a -MAPF group), holding it as soon as the handshake grants it.
+  void holdInside();
+  // Releases whatever the handshake of `corridor` claims or holds.
+  void releaseHandshake(int corridor);
+  // After each update(): releases every corridor but the current one, marks the goal's corridor
+  // parked while the agent holds it parked, and leaves (kDone) the corridors no leg ahead uses.
+  void settleHandshakes();
+  // Under the handshake a re-dated claim is a new one, whose acknowledgements take two cycles to
+  // come round: a claim dated afresh every step (an agent waiting away from the corridor) would
+  // never be granted. It is re-dated only when its arrival has moved by more than the slack.
+  bool redateUnderHandshake(std::int64_t arrival) const {
+    return arrival > claimStep_ + kRedateSlackSteps || arrival < claimStep_ - kRedateSlackSteps;
+  }
+  static constexpr std::int64_t kRedateSlackSteps = 20;
+
   std::int32_t agent_;
   std::vector<Leg> legs_;  // the plan's traversals, in order, with the added ones among them
   std::vector<Cell> guidance_;
@@ -182,6 +215,7 @@ class CorridorTracker {
   // out: then it claims its way back in.
   bool holding_ = false;
   std::int64_t deferSince_ = 0;
+  std::optional<AgentHandshakes> handshakes_;
 };
 
 }  // namespace corca

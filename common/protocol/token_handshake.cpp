@@ -143,6 +143,9 @@ HandshakeToken CorridorHandshake::publish() {
   t.status = status_;
   t.direction = direction_;
   t.date = date_;
+  t.reach = reach_;
+  t.stops = stops_;
+  t.parked = parked_;
   if (status_ == HandshakeStatus::kDone) return t;  // acknowledges nothing: nobody asks it
   for (Member& m : members_) {
     if (m.lost) continue;

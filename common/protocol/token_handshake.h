@@ -50,6 +50,13 @@ struct HandshakeToken {
   std::int8_t direction = 0;  // 0: from end 0 towards end 1, 1: the opposite
   std::int64_t date = 0;      // when the claim was made (arrival at the corridor); fixed per seq
   std::vector<HandshakeAck> acks;  // ascending by agent, at most one per agent
+  // Carried for the rules layered on top (the same-direction order and parked agents of
+  // corridor_token.h: handshake_layer.h); the handshake itself never reads them. How deep the
+  // claim's traversal goes (CorridorToken::reach), whether it ends inside there, and, idle,
+  // whether the sender is parked inside the corridor at cell `reach`.
+  std::int32_t reach = -1;
+  bool stops = false;
+  bool parked = false;
   bool operator==(const HandshakeToken&) const = default;
 };
 
@@ -103,6 +110,14 @@ class CorridorHandshake {
   // Final: its tokens are ignored from then on.
   void memberLost(std::int32_t agent);
 
+  // What the layer above publishes with every token from now on (HandshakeToken::reach, stops,
+  // parked); nothing of the handshake depends on it.
+  void describe(std::int32_t reach, bool stops, bool parked) {
+    reach_ = reach;
+    stops_ = stops;
+    parked_ = parked;
+  }
+
   // The token to publish now (new acknowledgements are decided here); every call is a new version.
   HandshakeToken publish();
 
@@ -122,6 +137,12 @@ class CorridorHandshake {
     bool bound = false;  // false: no acknowledgement from it; true: bound by a promise to it
   };
   std::optional<Blocker> blocker() const;
+  // Calls f(token) for the newest token of every live member that has sent one, ascending by agent.
+  template <class F>
+  void forEachNewest(F&& f) const {
+    for (const Member& m : members_)
+      if (!m.lost && m.newest) f(*m.newest);
+  }
 
  private:
   struct Member {
@@ -153,6 +174,9 @@ class CorridorHandshake {
   HandshakeStatus status_ = HandshakeStatus::kIdle;
   std::int8_t direction_ = 0;
   std::int64_t date_ = 0;
+  std::int32_t reach_ = -1;
+  bool stops_ = false;
+  bool parked_ = false;
 };
 
 }  // namespace corca

@@ -15,7 +15,8 @@ namespace {
 
 std::string helpText(const ParamInfo& info) {
   std::string text = info.meaning;
-  if (info.range == ParamRange::kAlgorithm) text += ": " + rangeText(info);
+  if (info.range == ParamRange::kAlgorithm || info.range == ParamRange::kTokenProtocol)
+    text += ": " + rangeText(info);
   // The default, with its unit: "(0.3 m)".
   const std::string value = valueText(Params{}, info);
   const bool unitless = *info.unit == '\0' || value == "unset";
@@ -28,6 +29,10 @@ template <class Member>
 struct FlagType;
 template <>
 struct FlagType<Algorithm Params::*> {
+  using type = std::string;
+};
+template <>
+struct FlagType<std::optional<TokenProtocol> Params::*> {
   using type = std::string;
 };
 template <>

@@ -20,10 +20,10 @@ using google::protobuf::FieldDescriptor;
 
 // Params' fields, counted by a structured binding: adding a field breaks this until the binding,
 // and so the count the table is checked against, is extended.
-constexpr std::size_t kParamsFields = 23;
+constexpr std::size_t kParamsFields = 24;
 [[maybe_unused]] void bindEveryField(const Params& p) {
   [[maybe_unused]] const auto& [f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15,
-                                f16, f17, f18, f19, f20, f21, f22, f23] = p;
+                                f16, f17, f18, f19, f20, f21, f22, f23, f24] = p;
 }
 
 TEST(ParamTable, HasOneRowPerFieldOfParams) {
@@ -45,7 +45,9 @@ FieldDescriptor::CppType protoTypeOf(const ParamMember& member) {
   return std::visit(
       [](auto m) {
         using T = std::decay_t<decltype(Params{}.*m)>;
-        if constexpr (std::is_same_v<T, Algorithm>) return FieldDescriptor::CPPTYPE_STRING;
+        if constexpr (std::is_same_v<T, Algorithm> ||
+                      std::is_same_v<T, std::optional<TokenProtocol>>)
+          return FieldDescriptor::CPPTYPE_STRING;
         if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>>)
           return FieldDescriptor::CPPTYPE_DOUBLE;
         if constexpr (std::is_same_v<T, std::uint32_t>) return FieldDescriptor::CPPTYPE_UINT32;
@@ -75,6 +77,8 @@ Params everyFieldChanged() {
           using T = std::decay_t<decltype(v)>;
           if constexpr (std::is_same_v<T, Algorithm>) {
             v = Algorithm::kCorcaMapf;
+          } else if constexpr (std::is_same_v<T, std::optional<TokenProtocol>>) {
+            v = TokenProtocol::kHandshake;
           } else if constexpr (std::is_same_v<T, std::optional<double>>) {
             v = 7.0;
           } else if constexpr (std::is_same_v<T, double>) {
@@ -125,13 +129,16 @@ TEST(ParamTable, EveryFieldHasItsFlag) {
 
 TEST(ParamTable, RangesGiveTheFirstViolationNamingTheField) {
   for (const ParamInfo& info : paramTable()) {
-    if (info.range == ParamRange::kAny || info.range == ParamRange::kAlgorithm) continue;
+    if (info.range == ParamRange::kAny || info.range == ParamRange::kAlgorithm ||
+        info.range == ParamRange::kTokenProtocol)
+      continue;
     Params p;
     std::visit(
         [&](auto m) {
           auto& v = p.*m;
           using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, Algorithm>) {
+          if constexpr (std::is_same_v<T, Algorithm> ||
+                        std::is_same_v<T, std::optional<TokenProtocol>>) {
           } else if constexpr (std::is_same_v<T, std::optional<double>>) {
             v = -1.0;
           } else {

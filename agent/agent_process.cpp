@@ -100,6 +100,7 @@ class AgentProcess {
         initial.reset();
       }
       if (!gatherBundles(*tick)) return kExitInterrupted;
+      noteLosses(*tick);
       advance(step);
       readPositions(*tick);
       const idl::StateBundle next = bundleOf(step + 1, addressed());
@@ -141,6 +142,8 @@ class AgentProcess {
   void rejoin(const idl::Tick& tick) {
     readPositions(tick);
     block_->resume(lastPositions_);
+    // Its handshakes start above whatever its earlier run published (token_handshake.h).
+    block_->restartHandshakes(static_cast<std::uint32_t>(tick.step()));
     spdlog::warn("{}: rejoined the run at step {}", blockName(options_.first, options_.count),
                  tick.step());
     const idl::StateBundle next = bundleOf(tick.step() + 1, addressed());
@@ -208,12 +211,36 @@ class AgentProcess {
     for (const idl::StateBundle& b : pending_[step]) {
       for (const idl::AgentState& s : b.states()) bus.publish(dds::fromIdl(s));
       for (const idl::CorridorToken& t : b.tokens()) bus.publish(dds::fromIdl(t));
+      for (const idl::HandshakeToken& t : b.handshakes())
+        if (auto token = dds::fromIdl(t)) bus.publish(std::move(*token));
       FallbackOutbox fallback = dds::fallbackOf(b);
       bus.publish(fallback);
     }
     pending_.erase(pending_.begin(), pending_.upper_bound(step));
     bus.advance();
     block_->step(step, bus);
+  }
+
+  // The lock-step membership's loss verdicts, for the corridor handshake: an agent no live
+  // process hosts in the tick is lost (its process is gone and the sim host stands its robot
+  // still), which drops its claims and the acknowledgements asked of it (token_handshake.h).
+  // Final: a restarted process's agents are not taken back into the others' groups.
+  void noteLosses(const idl::Tick& tick) {
+    if (!block_->handshaking()) return;
+    std::vector<bool> hosted(fleet_.tasks.size(), false);
+    for (std::size_t p = 0; p < tick.process_first().size() && p < tick.process_count().size(); ++p)
+      for (std::int32_t id = tick.process_first()[p];
+           id < tick.process_first()[p] + tick.process_count()[p]; ++id)
+        if (id >= 0 && static_cast<std::size_t>(id) < hosted.size())
+          hosted[static_cast<std::size_t>(id)] = true;
+    if (lost_.empty()) lost_.assign(hosted.size(), false);
+    for (std::size_t id = 0; id < hosted.size(); ++id) {
+      if (hosted[id] || lost_[id]) continue;
+      lost_[id] = true;
+      block_->memberLost(static_cast<std::int32_t>(id));
+      spdlog::warn("{}: agent {} lost at step {}: its corridor claims no longer hold",
+                   blockName(options_.first, options_.count), id, tick.step());
+    }
   }
 
   void readPositions(const idl::Tick& tick) {
@@ -231,6 +258,9 @@ class AgentProcess {
       book_->address(block_->positions()[i], token, lastPositions_, audience);
       AddressBook::addRecipients(decisions[i].fallback, audience);
     }
+    // A handshake token goes to the whole group of its corridor.
+    for (const HandshakeToken& t : block_->handshakeTokens())
+      for (const std::int32_t user : book_->corridorUsers(t.corridor)) audience.insert(user);
     // The block's own agents hear each other inside the process.
     audience.erase(options_.first, options_.count);
     return audience;
@@ -247,6 +277,8 @@ class AgentProcess {
       bundle.states().push_back(
           dds::toIdl(states[i], static_cast<std::uint8_t>(decisions[i].fallbackPhase)));
     for (const CorridorToken& t : block_->tokens()) bundle.tokens().push_back(dds::toIdl(t, step));
+    for (const HandshakeToken& t : block_->handshakeTokens())
+      bundle.handshakes().push_back(dds::toIdl(t));
     for (const Decision& d : decisions) dds::addToBundle(d.fallback, bundle);
     const FallbackStats stats = block_->fallbackStats();
     bundle.mapf_calls(stats.calls);
@@ -294,6 +326,7 @@ class AgentProcess {
   std::optional<LocalBus> bus_;
   std::map<std::int64_t, std::vector<idl::StateBundle>> pending_;
   std::vector<Vec2> lastPositions_;
+  std::vector<bool> lost_;  // agents the membership has declared lost (noteLosses)
   // Wall clock around the block's -MAPF solves (the core reads no clock).
   struct SolveTimer : SolveObserver {
     void solveStarted(std::size_t) override { start = Clock::now(); }

@@ -47,8 +47,9 @@ using dds::blockName;
 constexpr std::int64_t kBeaconCycles = 10;
 // Loop statistics travel to the world with every this many bundles (and the last one).
 constexpr std::int64_t kStatsCycles = 10;
-// Tokens older than this many cycles count as released (the one-step rule over a network whose
-// delay stays well below a cycle; the handshake of docs/corridor-tokens.md drops that bound).
+// Under `--token-protocol step` only: tokens older than this many cycles count as released (the
+// one-step rule over a network whose delay stays well below a cycle). The wall clock's default,
+// the handshake of docs/corridor-tokens.md, has no such bound.
 constexpr std::int64_t kTokenCycles = 2;
 // m a reported pose may differ from where its predecessor and the speed limit allow: noise.
 constexpr double kPoseSlack = 0.05;
@@ -81,6 +82,10 @@ class WallAgent {
                                algorithmName(params.algorithm) + "); use --clock lockstep");
     inboxReader_ = participant_.inboxReader(options_.first, wakeup_);
     block_.emplace(fleet_.world, fleet_.tasks, fleet_.plan, options_.first, options_.count);
+    // The wall clock's corridor tokens: the handshake unless told otherwise.
+    if (fleet_.world->params.tokenProtocolOr(TokenProtocol::kHandshake) ==
+        TokenProtocol::kHandshake)
+      block_->useHandshakes(fleet_.plan);
     book_.emplace(params, fleet_.plan);
     memory_.emplace(AgingRule{params.dt, params.maxSpeed, options_.clockSkew});
     for (const AgentTask& t : fleet_.tasks) known_.push_back(t.start);
@@ -211,6 +216,10 @@ class WallAgent {
       const auto& [sent, token] = *std::prev(it);
       if (sent >= k - kTokenCycles) bus.publish(token);
     }
+    // Handshake tokens as they came, however late or out of order: each handshake keeps only the
+    // newest of every sender, and silence releases nothing.
+    for (HandshakeToken& t : handshakesHeard_) bus.publish(std::move(t));
+    handshakesHeard_.clear();
     bus.advance();
     if (tracker_.kind == BaseKind::kDifferential) {
       for (std::size_t i = 0; i < block_->size(); ++i)
@@ -274,6 +283,9 @@ class WallAgent {
         byCycle[t.sent_step()] = dds::fromIdl(t);
         while (byCycle.size() > 4) byCycle.erase(byCycle.begin());
       }
+      for (const idl::HandshakeToken& raw : b.handshakes())
+        if (auto t = dds::fromIdl(raw); t && !block_->hosts(t->agent))
+          handshakesHeard_.push_back(std::move(*t));
     };
     for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(inboxReader_)) hearBundle(bundle);
     for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(beaconReader_))
@@ -354,6 +366,8 @@ class WallAgent {
       const CorridorToken* token = decisions[i].token ? &*decisions[i].token : nullptr;
       book_->addressWithin(block_->positions()[i], token, known_, slack, audience);
     }
+    for (const HandshakeToken& t : block_->handshakeTokens())
+      for (const std::int32_t user : book_->corridorUsers(t.corridor)) audience.insert(user);
     audience.erase(options_.first, options_.count);
 
     idl::StateBundle bundle;
@@ -362,6 +376,8 @@ class WallAgent {
     bundle.audience(audience.words());
     for (const AgentState& s : block_->states(k)) bundle.states().push_back(dds::toIdl(s));
     for (const CorridorToken& t : block_->tokens()) bundle.tokens().push_back(dds::toIdl(t, k));
+    for (const HandshakeToken& t : block_->handshakeTokens())
+      bundle.handshakes().push_back(dds::toIdl(t));
     if (last || k % kStatsCycles == 0) {
       LoopStats stats = timer_->stats();
       stats.stateAge = ageStats_;
@@ -415,6 +431,7 @@ class WallAgent {
   TrackerConfig tracker_;
   double startSystem_ = 0.0;  // cycle 0 on the system clock (s since the epoch)
   std::map<std::int32_t, std::map<std::int64_t, CorridorToken>> tokens_;  // by sender, cycle
+  std::vector<HandshakeToken> handshakesHeard_;  // since the last cycle, any order
   std::set<std::int32_t> clockWarned_;
   std::int64_t badStates_ = 0;
 };

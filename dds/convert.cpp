@@ -68,6 +68,47 @@ CorridorToken fromIdl(const idl::CorridorToken& t) {
   return o;
 }
 
+idl::HandshakeToken toIdl(const HandshakeToken& t) {
+  idl::HandshakeToken o;
+  o.agent(t.agent);
+  o.corridor(t.corridor);
+  o.version(t.version);
+  o.seq(t.seq);
+  o.status(static_cast<std::uint8_t>(t.status));
+  o.direction(static_cast<std::uint8_t>(t.direction));
+  o.date(t.date);
+  o.acks().reserve(t.acks.size());
+  for (const HandshakeAck& a : t.acks) {
+    idl::HandshakeAck ack;
+    ack.agent(a.agent);
+    ack.seq(a.seq);
+    o.acks().push_back(ack);
+  }
+  o.reach(t.reach);
+  o.stops(t.stops);
+  o.parked(t.parked);
+  return o;
+}
+
+std::optional<HandshakeToken> fromIdl(const idl::HandshakeToken& t) {
+  if (t.status() > static_cast<std::uint8_t>(HandshakeStatus::kDone) || t.direction() > 1)
+    return std::nullopt;
+  HandshakeToken o;
+  o.agent = t.agent();
+  o.corridor = t.corridor();
+  o.version = t.version();
+  o.seq = t.seq();
+  o.status = static_cast<HandshakeStatus>(t.status());
+  o.direction = static_cast<std::int8_t>(t.direction());
+  o.date = t.date();
+  o.acks.reserve(t.acks().size());
+  for (const idl::HandshakeAck& a : t.acks()) o.acks.push_back(HandshakeAck{a.agent(), a.seq()});
+  o.reach = t.reach();
+  o.stops = t.stops();
+  o.parked = t.parked();
+  return o;
+}
+
 idl::GroupKey toIdl(const FallbackGroupKey& k) {
   idl::GroupKey o;
   o.initiator(k.initiator);

@@ -7,6 +7,7 @@
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/fallback_messages.h"
 #include "common/protocol/messages.h"
+#include "common/protocol/token_handshake.h"
 #include "common/realtime/loop_stats.h"
 #include "idl/corca_messages.h"
 
@@ -16,6 +17,9 @@ idl::AgentState toIdl(const AgentState& s, std::uint8_t fallbackPhase = 0);
 AgentState fromIdl(const idl::AgentState& s);
 idl::CorridorToken toIdl(const CorridorToken& t, std::int64_t sentStep);
 CorridorToken fromIdl(const idl::CorridorToken& t);
+idl::HandshakeToken toIdl(const HandshakeToken& t);
+// nullopt for a status outside HandshakeStatus (a sender's bug or a hostile one): dropped.
+std::optional<HandshakeToken> fromIdl(const idl::HandshakeToken& t);
 
 // The fallback messages of one sender's outbox into a bundle, and back.
 void addToBundle(const FallbackOutbox& outbox, idl::StateBundle& bundle);

@@ -229,6 +229,7 @@ class SimHost {
       seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
     }
     tokens_.assign(agents_, std::nullopt);
+    handshakes_.clear();
     for (auto& [first, bundle] : inbox_[step]) {
       for (const idl::AgentState& s : bundle.states()) {
         if (s.id() < 0 || static_cast<std::size_t>(s.id()) >= agents_) continue;
@@ -243,6 +244,8 @@ class SimHost {
       for (const idl::CorridorToken& t : bundle.tokens())
         if (t.agent() >= 0 && static_cast<std::size_t>(t.agent()) < agents_)
           tokens_[static_cast<std::size_t>(t.agent())] = dds::fromIdl(t);
+      for (const idl::HandshakeToken& t : bundle.handshakes())
+        if (auto token = dds::fromIdl(t)) handshakes_.push_back(std::move(*token));
     }
     countConflicts(step);
     return std::nullopt;
@@ -280,7 +283,7 @@ class SimHost {
     for (const auto& t : tokens_)
       if (t) held.push_back(*t);
     const std::int64_t before = monitor_->corridorConflicts();
-    monitor_->observeTokens(held);
+    monitor_->observeTokens(held, handshakes_);
     if (monitor_->corridorConflicts() > before)
       spdlog::error("step {}: a corridor entered from both sides", step);
   }
@@ -393,6 +396,7 @@ class SimHost {
   std::optional<AddressBook> book_;
   std::optional<RunMembership> membership_;           // from the moment everyone is ready
   std::vector<AgentState> states_;                    // latest state of every agent
+  std::vector<HandshakeToken> handshakes_;            // the step's, under the handshake
   std::vector<std::optional<CorridorToken>> tokens_;  // and the token it sent with it
   std::vector<std::uint8_t> phases_;  // -MAPF: each agent's fallback phase, for the record
   std::map<std::int32_t, std::array<std::int64_t, 3>> mapfCounts_;  // per process, latest

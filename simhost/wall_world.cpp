@@ -108,6 +108,7 @@ class WallWorld {
         throw std::runtime_error("--external-bases: agent " + std::to_string(id) +
                                  " is not in the plan (" + std::to_string(agents_) + " agents)");
     tokens_.assign(agents_, std::nullopt);
+    handshakes_.assign(agents_, {});
     states_.assign(agents_, AgentState{});
     externalPose_.assign(agents_, std::nullopt);
     noise_.positionSigma = options_.poseNoise;
@@ -248,11 +249,18 @@ class WallWorld {
       if (bundle.step() < newest) continue;
       newest = bundle.step();
       for (const idl::AgentState& raw : bundle.states())
-        if (raw.id() >= 0 && static_cast<std::size_t>(raw.id()) < agents_)
+        if (raw.id() >= 0 && static_cast<std::size_t>(raw.id()) < agents_) {
           tokens_[static_cast<std::size_t>(raw.id())].reset();
+          handshakes_[static_cast<std::size_t>(raw.id())].clear();
+        }
       for (const idl::CorridorToken& t : bundle.tokens())
         if (t.agent() >= 0 && static_cast<std::size_t>(t.agent()) < agents_)
           tokens_[static_cast<std::size_t>(t.agent())] = dds::fromIdl(t);
+      // Under the handshake its tokens too: a grant is a hold, whether or not it is inside yet.
+      for (const idl::HandshakeToken& raw : bundle.handshakes())
+        if (auto t = dds::fromIdl(raw);
+            t && t->agent >= 0 && static_cast<std::size_t>(t->agent) < agents_)
+          handshakes_[static_cast<std::size_t>(t->agent)].push_back(std::move(*t));
     }
   }
 
@@ -337,8 +345,11 @@ class WallWorld {
     std::vector<CorridorToken> held;
     for (const auto& t : tokens_)
       if (t) held.push_back(*t);
+    std::vector<HandshakeToken> handshakes;
+    for (const auto& ofAgent : handshakes_)
+      handshakes.insert(handshakes.end(), ofAgent.begin(), ofAgent.end());
     const std::int64_t before = monitor_->corridorConflicts();
-    monitor_->observeTokens(held);
+    monitor_->observeTokens(held, handshakes);
     if (monitor_->corridorConflicts() > before)
       spdlog::error("cycle {}: a corridor entered from both sides", cycle);
     if (record_) {
@@ -430,6 +441,8 @@ class WallWorld {
   std::vector<std::optional<CorridorToken>> tokens_;   // and its token
   std::map<std::int32_t, LoopStats> loopStats_;        // newest per process
   std::map<std::int32_t, std::int64_t> newestBundle_;  // cycle of each process's newest bundle
+  // And each agent's handshake tokens, from its process's newest bundle.
+  std::vector<std::vector<HandshakeToken>> handshakes_;
   std::optional<io::RecordWriter> record_;
   io::FrameEncoder encoder_;
   PoseNoise noise_;

@@ -31,7 +31,34 @@ AgentBlock::AgentBlock(std::shared_ptr<const StaticWorld> world,
 void AgentBlock::useHandshakes(const FleetPlan& plan) {
   if (!behaviourOf(world_->params.algorithm).dependencies || handshaking_) return;
   handshaking_ = true;
-  for (Agent& a : agents_) a.useHandshakes(AgentHandshakes(a.id(), plan.dependencyGroups));
+  // The groups from the agents' traversals: what FleetPlan::dependencyGroups holds where the plan
+  // was made in this process, and what a plan read from a file (a DDS run's) still has when its
+  // groups were not kept. Both runtimes build the same ones.
+  groups_.clear();
+  for (std::size_t i = 0; i < plan.agents.size(); ++i)
+    for (const Traversal& t : plan.agents[i].traversals) {
+      if (t.corridor < 0) continue;
+      const auto c = static_cast<std::size_t>(t.corridor);
+      if (groups_.size() <= c) groups_.resize(c + 1);
+      auto& members = groups_[c][t.direction & 1];
+      if (members.empty() || members.back() != static_cast<int>(i))
+        members.push_back(static_cast<int>(i));
+    }
+  for (Agent& a : agents_) a.useHandshakes(AgentHandshakes(a.id(), groups_));
+}
+
+void AgentBlock::restartHandshakes(std::uint32_t incarnation) {
+  if (!handshaking_) return;
+  for (Agent& a : agents_) {
+    AgentHandshakes h(a.id(), groups_);
+    h.startIncarnation(incarnation);
+    a.restartHandshakes(std::move(h));
+  }
+}
+
+void AgentBlock::memberLost(std::int32_t id) {
+  for (Agent& a : agents_)
+    if (AgentHandshakes* h = a.handshakes()) h->memberLost(id);
 }
 
 void AgentBlock::resume(const std::vector<Vec2>& fleetPositions) {

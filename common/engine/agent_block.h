@@ -4,6 +4,7 @@
 // exactly as the in-process engine does.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -57,11 +58,17 @@ class AgentBlock {
   void limitVelocities(std::size_t local, std::vector<HalfPlane> trackable);
 
   // Every hosted agent runs the corridor handshake instead of the step rule, its groups taken
-  // from `plan` (FleetPlan::dependencyGroups). Lock-step blocks do so from the constructor when
+  // from `plan` (every agent whose traversals cross a corridor, as FleetPlan::dependencyGroups). Lock-step blocks do so from the constructor when
   // the parameters ask for it; a wall-clock runtime calls it for its clock's default. Before the
   // first step only; nothing for algorithms without corridor dependencies.
   void useHandshakes(const FleetPlan& plan);
   bool handshaking() const { return handshaking_; }
+  // After resume(): the hosted agents' handshakes start afresh as incarnation `incarnation`
+  // (token_handshake.h, startIncarnation), above every version their earlier run published.
+  void restartHandshakes(std::uint32_t incarnation);
+  // The run's loss verdict on agent `id` (its process lost, its robot stopped), for every hosted
+  // agent's handshakes; nothing under the step rule.
+  void memberLost(std::int32_t id);
 
   // A restarted process takes its agents back where the rest of the fleet last saw them
   // (`fleetPositions`, indexed by agent id), standing still, each on its route leg nearest to
@@ -105,6 +112,7 @@ class AgentBlock {
   std::vector<std::vector<HalfPlane>> trackable_;  // per agent; empty: holonomic
   Inbox inbox_;
   bool handshaking_ = false;
+  std::vector<std::array<std::vector<int>, 2>> groups_;  // the plan's, under the handshake
   std::vector<HandshakeToken> handshakeOut_;
   std::vector<const HandshakeToken*> handshakeIn_;  // scratch
   SolveObserver* observer_ = nullptr;

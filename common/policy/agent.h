@@ -76,6 +76,9 @@ class Agent {
   void useHandshakes(AgentHandshakes handshakes) {
     corridors_.useHandshakes(std::move(handshakes));
   }
+  void restartHandshakes(AgentHandshakes handshakes) {
+    corridors_.restartHandshakes(std::move(handshakes));
+  }
   AgentHandshakes* handshakes() { return corridors_.handshakes(); }
   const AgentHandshakes* handshakes() const { return corridors_.handshakes(); }
   // A restarted agent process knows its plan but not how far along it was: continue from the

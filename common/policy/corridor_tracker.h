@@ -43,6 +43,9 @@ class CorridorTracker {
   // ClaimVerdicts for the other direction; its runtime feeds them tokens and publishes theirs.
   // Before the first update(): an agent that starts inside holds its corridor from the start.
   void useHandshakes(AgentHandshakes handshakes);
+  // A restarted agent's handshakes, a new incarnation's (AgentHandshakes::startIncarnation),
+  // after resumeAt(): nothing is held from the start; a corridor it stands in it claims.
+  void restartHandshakes(AgentHandshakes handshakes) { handshakes_ = std::move(handshakes); }
   AgentHandshakes* handshakes() { return handshakes_ ? &*handshakes_ : nullptr; }
   const AgentHandshakes* handshakes() const { return handshakes_ ? &*handshakes_ : nullptr; }
 

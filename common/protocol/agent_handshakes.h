@@ -26,6 +26,10 @@ class AgentHandshakes {
 
   // Routed to its corridor's handshake; ignored when the agent has none for it.
   void receive(const HandshakeToken& token);
+  // A restarted agent: CorridorHandshake::startIncarnation for every corridor.
+  void startIncarnation(std::uint32_t incarnation) {
+    for (CorridorHandshake& h : handshakes_) h.startIncarnation(incarnation);
+  }
   // The run's loss verdict on `agent`, for every corridor.
   void memberLost(std::int32_t agent);
   // This cycle's tokens, one per corridor, to send to that corridor's group (the agent's own

@@ -40,6 +40,13 @@ void CorridorHandshake::startInside(std::int8_t direction) {
   status_ = HandshakeStatus::kInside;
 }
 
+void CorridorHandshake::startIncarnation(std::uint32_t incarnation) {
+  if (version_ != 0 || seq_ != 0)
+    throw std::logic_error("CorridorHandshake::startIncarnation after the handshake began");
+  version_ = static_cast<std::uint64_t>(incarnation) << 32;
+  seq_ = static_cast<std::int64_t>(version_);
+}
+
 void CorridorHandshake::claim(std::int8_t direction, std::int64_t date) {
   if (status_ == HandshakeStatus::kDone)
     throw std::logic_error("CorridorHandshake::claim after leave (agent " + std::to_string(self_) +
@@ -108,7 +115,23 @@ void CorridorHandshake::receive(const HandshakeToken& token) {
     memberLost(token.agent);
     return;
   }
-  m->newest = token;
+  // Of the acknowledgements only this member's own claim's is ever read: kept alone, a group of a
+  // hundred costs no hundred-fold copy per token.
+  HandshakeToken& kept = m->newest.emplace();
+  kept.agent = token.agent;
+  kept.corridor = token.corridor;
+  kept.version = token.version;
+  kept.seq = token.seq;
+  kept.status = token.status;
+  kept.direction = token.direction;
+  kept.date = token.date;
+  kept.reach = token.reach;
+  kept.stops = token.stops;
+  kept.parked = token.parked;
+  const auto mine =
+      std::lower_bound(token.acks.begin(), token.acks.end(), self_,
+                       [](const HandshakeAck& a, std::int32_t x) { return a.agent < x; });
+  if (mine != token.acks.end() && mine->agent == self_) kept.acks.push_back(*mine);
   // Seqs only grow with versions, so a newer token with another seq, or idle, releases the claim
   // promised to.
   if (m->promisedSeq != 0 &&

@@ -82,6 +82,11 @@ class CorridorHandshake {
   // the start, with claim 1 dated -1, ahead of every claim from outside. Only before anything else.
   void startInside(std::int8_t direction);
 
+  // A restarted member (docs/corridor-tokens.md, "What a lost member costs"): its versions and
+  // seqs start above every one an earlier incarnation can have used, `incarnation` in their high
+  // 32 bits, so that its tokens are not taken for stale copies. Only before anything else.
+  void startIncarnation(std::uint32_t incarnation);
+
   // Wants to enter in `direction`: a new claim dated `date` (its arrival at the corridor). Calling
   // it again re-dates (or turns) the claim: that is a release and a new claim, with a new seq, so
   // every member's acknowledgement is asked afresh. Throws std::logic_error while granted or
@@ -128,7 +133,8 @@ class CorridorHandshake {
   std::int32_t self() const { return self_; }
   std::int32_t corridor() const { return corridor_; }
   // The newest token received from `agent` (nullptr: none, a lost member, or not in the group),
-  // for rules layered on top (same-direction order, parked agents: corridor_token.h).
+  // for rules layered on top (same-direction order, parked agents: corridor_token.h). Its acks
+  // are only the one of this member's claims, if any: nothing else reads the others.
   const HandshakeToken* newestOf(std::int32_t agent) const;
   // Why the current claim may not enter yet (for logs and tests): the first member whose
   // acknowledgement is missing, or the first member whose opposite claim this one is bound to.

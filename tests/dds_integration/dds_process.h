@@ -342,11 +342,13 @@ struct Instance {
   int agents = 0;
   std::string algo;
   int maxSteps = 0;
+  std::vector<std::string> extra = {};  // further run parameters, e.g. --token-protocol handshake
 
   std::vector<std::string> args() const {
     std::vector<std::string> a = {"--map",    it::map(map),           "--scen", it::scen(scen),
                                   "--agents", std::to_string(agents), "--algo", algo};
     if (maxSteps > 0) a.insert(a.end(), {"--max-steps", std::to_string(maxSteps)});
+    a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
 };

@@ -75,5 +75,21 @@ TEST(EquivalenceBlocks, CorcaGapFourAgentsPerProcess) {
   checkLaunch(instance, 166, 4, "eq-block");
 }
 
+// The corridor handshake over DDS: its tokens travel in the bundles, addressed to every user of
+// their corridor, and the run is the in-process one bit for bit. Domains 141 and 142.
+TEST(EquivalenceHandshake, CorcaGapOneAgentPerProcess) {
+  Instance instance = kInstances[0];
+  instance.algo = "corca";
+  instance.extra = {"--token-protocol", "handshake"};
+  checkLaunch(instance, 141, 1, "eq-handshake");
+}
+
+TEST(EquivalenceHandshake, CorcaMapfGapFourAgentsPerProcess) {
+  Instance instance = kInstances[0];
+  instance.algo = "corca-mapf";
+  instance.extra = {"--token-protocol", "handshake"};
+  checkLaunch(instance, 142, 4, "eq-handshake-block");
+}
+
 }  // namespace
 }  // namespace corca::it

@@ -31,7 +31,8 @@ std::vector<std::string> crossingArgs(int domain, const std::string& algo) {
 }
 
 // Six agents crossing the Gap's one-cell opening from both sides, three per process: the
-// corridor tokens travel between processes whose loops never wait for each other.
+// corridor tokens travel between processes whose loops never wait for each other, under the wall
+// clock's default token protocol, the delay-proof handshake (docs/realtime.md).
 TEST(WallClock, CrossingTheGapIsSolvedWithoutContactOrConflict) {
   constexpr int kDomain = 193;
   DomainGuard guard(kDomain);

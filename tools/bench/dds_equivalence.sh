@@ -8,14 +8,16 @@ BIN=${1:-build}/bin/corca
 DOMAIN=${2:-70}
 printf '| map | scen | agents | algo | processes | steps | flowtime (s) | stop | DDS = in-process |\n'
 printf '|---|---|---|---|---|---|---|---|---|\n'
-compare() {  # map scen agents algo agents-per-process
+compare() {  # map scen agents algo agents-per-process [run parameters...]
   local local_line dds_line
-  local_line=$("$BIN" run --map "$1" --scen "$2" --agents "$3" --algo "$4" --json)
-  dds_line=$("$BIN" launch --map "$1" --scen "$2" --agents "$3" --algo "$4" \
+  local_line=$("$BIN" run --map "$1" --scen "$2" --agents "$3" --algo "$4" "${@:6}" --json)
+  dds_line=$("$BIN" launch --map "$1" --scen "$2" --agents "$3" --algo "$4" "${@:6}" \
     --agents-per-process "$5" --domain "$DOMAIN" --wait-s 60 --json || true)
-  python3 - "$1" "$2" "$3" "$4" "$local_line" "$dds_line" <<'PY'
+  python3 - "$1" "$2" "$3" "$4" "$local_line" "$dds_line" "${*:6}" <<'PY'
 import json, os, sys
-m, s, n, algo, a, b = sys.argv[1:7]
+m, s, n, algo, a, b, extra = sys.argv[1:8]
+if extra:
+    algo += " " + extra
 a = json.loads(a)
 try:
     b = json.loads(b)
@@ -41,3 +43,6 @@ compare data/maps/warehouse-20-40-10-2-1.map data/scens/warehouse-20-40-10-2-1-r
 compare data/maps/warehouse-20-40-10-2-1.map data/scens/warehouse-20-40-10-2-1-random-5.scen 20 corca 4
 compare data/maps/random-64-64-10.map data/scens/random-64-64-10-random-3.scen 30 orca-mapf 6
 compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 20 corca-mapf 5
+# The corridor handshake (--token-protocol handshake): its tokens in the bundles, the same run.
+compare data/maps/gap-64-64.map data/scens/gap/gap-64-64-3.scen 20 corca 4 --token-protocol handshake
+compare data/maps/warehouse-20-40-10-2-1.map data/scens/warehouse-20-40-10-2-1-random-5.scen 20 corca 4 --token-protocol handshake

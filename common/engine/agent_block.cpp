@@ -24,6 +24,41 @@ AgentBlock::AgentBlock(std::shared_ptr<const StaticWorld> world,
     initial.waypoint = tasks[i].goal;
     decisions_.push_back(initial);
   }
+  if (world_->params.tokenProtocolOr(TokenProtocol::kStep) == TokenProtocol::kHandshake)
+    useHandshakes(plan);
+}
+
+void AgentBlock::useHandshakes(const FleetPlan& plan) {
+  if (!behaviourOf(world_->params.algorithm).dependencies || handshaking_) return;
+  handshaking_ = true;
+  // The groups from the agents' traversals: what FleetPlan::dependencyGroups holds where the plan
+  // was made in this process, and what a plan read from a file (a DDS run's) still has when its
+  // groups were not kept. Both runtimes build the same ones.
+  groups_.clear();
+  for (std::size_t i = 0; i < plan.agents.size(); ++i)
+    for (const Traversal& t : plan.agents[i].traversals) {
+      if (t.corridor < 0) continue;
+      const auto c = static_cast<std::size_t>(t.corridor);
+      if (groups_.size() <= c) groups_.resize(c + 1);
+      auto& members = groups_[c][t.direction & 1];
+      if (members.empty() || members.back() != static_cast<int>(i))
+        members.push_back(static_cast<int>(i));
+    }
+  for (Agent& a : agents_) a.useHandshakes(AgentHandshakes(a.id(), groups_));
+}
+
+void AgentBlock::restartHandshakes(std::uint32_t incarnation) {
+  if (!handshaking_) return;
+  for (Agent& a : agents_) {
+    AgentHandshakes h(a.id(), groups_);
+    h.startIncarnation(incarnation);
+    a.restartHandshakes(std::move(h));
+  }
+}
+
+void AgentBlock::memberLost(std::int32_t id) {
+  for (Agent& a : agents_)
+    if (AgentHandshakes* h = a.handshakes()) h->memberLost(id);
 }
 
 void AgentBlock::resume(const std::vector<Vec2>& fleetPositions) {
@@ -76,6 +111,7 @@ void AgentBlock::publishTo(LocalBus& bus, std::int64_t step) {
     if (decisions_[i].token) bus.publish(*decisions_[i].token);
     bus.publish(decisions_[i].fallback);
   }
+  for (const HandshakeToken& t : handshakeOut_) bus.publish(t);
 }
 
 FallbackStats AgentBlock::fallbackStats() const {
@@ -116,7 +152,14 @@ void AgentBlock::sense(std::size_t local, const Vec2& position) {
 }
 
 void AgentBlock::decide(std::int64_t step, LocalBus& bus) {
+  handshakeOut_.clear();
   for (std::size_t i = 0; i < agents_.size(); ++i) {
+    // A handshake cycle: what arrived, then the tracker's intents (in decide), then publish.
+    AgentHandshakes* handshakes = agents_[i].handshakes();
+    if (handshakes) {
+      bus.deliverHandshakes(agents_[i].id(), handshakes->corridors(), handshakeIn_);
+      for (const HandshakeToken* t : handshakeIn_) handshakes->receive(*t);
+    }
     bus.deliver(positions_[i], agents_[i].id(), inbox_.states);
     inbox_.claims = agents_[i].corridorToHear() >= 0 ? &bus : nullptr;
     bus.deliverFallback(agents_[i].id(), positions_[i], inbox_.fallback);
@@ -134,6 +177,8 @@ void AgentBlock::decide(std::int64_t step, LocalBus& bus) {
     }
     if (const FallbackController* f = agents_[i].fallback(); f && f->timedOut())
       timedOutGroups_.emplace(f->timedOut()->initiator, f->timedOut()->requestStep);
+    if (handshakes)
+      for (HandshakeToken& t : handshakes->publish()) handshakeOut_.push_back(std::move(t));
   }
 }
 

@@ -4,6 +4,7 @@
 // exactly as the in-process engine does.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -56,6 +57,19 @@ class AgentBlock {
   // its ORCA); none for a holonomic base.
   void limitVelocities(std::size_t local, std::vector<HalfPlane> trackable);
 
+  // Every hosted agent runs the corridor handshake instead of the step rule, its groups taken
+  // from `plan` (every agent whose traversals cross a corridor, as FleetPlan::dependencyGroups). Lock-step blocks do so from the constructor when
+  // the parameters ask for it; a wall-clock runtime calls it for its clock's default. Before the
+  // first step only; nothing for algorithms without corridor dependencies.
+  void useHandshakes(const FleetPlan& plan);
+  bool handshaking() const { return handshaking_; }
+  // After resume(): the hosted agents' handshakes start afresh as incarnation `incarnation`
+  // (token_handshake.h, startIncarnation), above every version their earlier run published.
+  void restartHandshakes(std::uint32_t incarnation);
+  // The run's loss verdict on agent `id` (its process lost, its robot stopped), for every hosted
+  // agent's handshakes; nothing under the step rule.
+  void memberLost(std::int32_t id);
+
   // A restarted process takes its agents back where the rest of the fleet last saw them
   // (`fleetPositions`, indexed by agent id), standing still, each on its route leg nearest to
   // there. Their memory (tokens, drift, fallback) starts afresh, as at the start of a run.
@@ -64,6 +78,9 @@ class AgentBlock {
   // What the block publishes after `step` (0: the initial states, before any move).
   std::vector<AgentState> states(std::int64_t step) const;
   std::vector<CorridorToken> tokens() const;
+  // The handshake tokens the hosted agents published with their last decisions (none under the
+  // step rule), ascending by agent then corridor.
+  const std::vector<HandshakeToken>& handshakeTokens() const { return handshakeOut_; }
   // Moves the fallback messages of the last decisions into the bus.
   void publishTo(LocalBus& bus, std::int64_t step);
 
@@ -94,6 +111,10 @@ class AgentBlock {
   std::vector<Decision> decisions_;
   std::vector<std::vector<HalfPlane>> trackable_;  // per agent; empty: holonomic
   Inbox inbox_;
+  bool handshaking_ = false;
+  std::vector<std::array<std::vector<int>, 2>> groups_;  // the plan's, under the handshake
+  std::vector<HandshakeToken> handshakeOut_;
+  std::vector<const HandshakeToken*> handshakeIn_;  // scratch
   SolveObserver* observer_ = nullptr;
   std::set<std::pair<std::int32_t, std::int64_t>> timedOutGroups_;
 };

@@ -71,6 +71,7 @@ void LocalBus::advance() {
   // Every state of a round holds for the same step, the one about to be decided.
   if (faulty_ && !delivered_.empty())
     faulty_->beginStep(delivered_.front().step, delivered_, tokens_);
+  handshakes_.advance();
 }
 
 void LocalBus::deliver(const Vec2& position, int self, std::vector<const AgentState*>& out) {

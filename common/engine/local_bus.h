@@ -9,6 +9,7 @@
 #include "common/engine/fallback_bus.h"
 #include "common/engine/faulty_delivery.h"
 #include "common/faults/fault_spec.h"
+#include "common/engine/handshake_channel.h"
 #include "common/orca/neighbour_grid.h"
 #include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
@@ -54,6 +55,13 @@ class LocalBus final : public ClaimVerdicts {
     }
     fallback_.deliver(self, position, out);
   }
+  // Corridor handshake tokens (token_protocol handshake): to every other member of the group of
+  // their corridor, at the next step (handshake_channel.h).
+  void publish(HandshakeToken token) { handshakes_.publish(std::move(token)); }
+  void deliverHandshakes(std::int32_t self, std::span<const std::int32_t> corridors,
+                         std::vector<const HandshakeToken*>& out) const {
+    handshakes_.deliver(self, corridors, out);
+  }
 
  private:
   double range_;
@@ -73,6 +81,7 @@ class LocalBus final : public ClaimVerdicts {
   // Set only under faults; a pointer so that the const questions (evaluate, deliverFallback) can
   // offer a receiver its step's packets the first time it asks.
   std::unique_ptr<FaultyDelivery> faulty_;
+  HandshakeChannel handshakes_;
 };
 
 // The bus of a run on `world`: states reach agents within the observation range.

@@ -50,6 +50,13 @@ struct HandshakeToken {
   std::int8_t direction = 0;  // 0: from end 0 towards end 1, 1: the opposite
   std::int64_t date = 0;      // when the claim was made (arrival at the corridor); fixed per seq
   std::vector<HandshakeAck> acks;  // ascending by agent, at most one per agent
+  // Carried for the rules layered on top (the same-direction order and parked agents of
+  // corridor_token.h: handshake_layer.h); the handshake itself never reads them. How deep the
+  // claim's traversal goes (CorridorToken::reach), whether it ends inside there, and, idle,
+  // whether the sender is parked inside the corridor at cell `reach`.
+  std::int32_t reach = -1;
+  bool stops = false;
+  bool parked = false;
   bool operator==(const HandshakeToken&) const = default;
 };
 
@@ -74,6 +81,11 @@ class CorridorHandshake {
   // the holder there (no agent of the other direction starts inside: fleet_plan.h). Inside from
   // the start, with claim 1 dated -1, ahead of every claim from outside. Only before anything else.
   void startInside(std::int8_t direction);
+
+  // A restarted member (docs/corridor-tokens.md, "What a lost member costs"): its versions and
+  // seqs start above every one an earlier incarnation can have used, `incarnation` in their high
+  // 32 bits, so that its tokens are not taken for stale copies. Only before anything else.
+  void startIncarnation(std::uint32_t incarnation);
 
   // Wants to enter in `direction`: a new claim dated `date` (its arrival at the corridor). Calling
   // it again re-dates (or turns) the claim: that is a release and a new claim, with a new seq, so
@@ -103,6 +115,14 @@ class CorridorHandshake {
   // Final: its tokens are ignored from then on.
   void memberLost(std::int32_t agent);
 
+  // What the layer above publishes with every token from now on (HandshakeToken::reach, stops,
+  // parked); nothing of the handshake depends on it.
+  void describe(std::int32_t reach, bool stops, bool parked) {
+    reach_ = reach;
+    stops_ = stops;
+    parked_ = parked;
+  }
+
   // The token to publish now (new acknowledgements are decided here); every call is a new version.
   HandshakeToken publish();
 
@@ -113,7 +133,8 @@ class CorridorHandshake {
   std::int32_t self() const { return self_; }
   std::int32_t corridor() const { return corridor_; }
   // The newest token received from `agent` (nullptr: none, a lost member, or not in the group),
-  // for rules layered on top (same-direction order, parked agents: corridor_token.h).
+  // for rules layered on top (same-direction order, parked agents: corridor_token.h). Its acks
+  // are only the one of this member's claims, if any: nothing else reads the others.
   const HandshakeToken* newestOf(std::int32_t agent) const;
   // Why the current claim may not enter yet (for logs and tests): the first member whose
   // acknowledgement is missing, or the first member whose opposite claim this one is bound to.
@@ -122,6 +143,12 @@ class CorridorHandshake {
     bool bound = false;  // false: no acknowledgement from it; true: bound by a promise to it
   };
   std::optional<Blocker> blocker() const;
+  // Calls f(token) for the newest token of every live member that has sent one, ascending by agent.
+  template <class F>
+  void forEachNewest(F&& f) const {
+    for (const Member& m : members_)
+      if (!m.lost && m.newest) f(*m.newest);
+  }
 
  private:
   struct Member {
@@ -153,6 +180,9 @@ class CorridorHandshake {
   HandshakeStatus status_ = HandshakeStatus::kIdle;
   std::int8_t direction_ = 0;
   std::int64_t date_ = 0;
+  std::int32_t reach_ = -1;
+  bool stops_ = false;
+  bool parked_ = false;
 };
 
 }  // namespace corca

@@ -131,5 +131,21 @@ TEST(FaultyEquivalenceBlocks, CorcaGapEveryFaultFourAgentsPerProcess) {
   checkFaultyLaunch(instance, kEveryFault, 216, 4, "eqf-block");
 }
 
+// The corridor handshake over DDS: its tokens travel in the bundles, addressed to every user of
+// their corridor, and the run is the in-process one bit for bit. Domains 141 and 142.
+TEST(EquivalenceHandshake, CorcaGapOneAgentPerProcess) {
+  Instance instance = kInstances[0];
+  instance.algo = "corca";
+  instance.extra = {"--token-protocol", "handshake"};
+  checkLaunch(instance, 141, 1, "eq-handshake");
+}
+
+TEST(EquivalenceHandshake, CorcaMapfGapFourAgentsPerProcess) {
+  Instance instance = kInstances[0];
+  instance.algo = "corca-mapf";
+  instance.extra = {"--token-protocol", "handshake"};
+  checkLaunch(instance, 142, 4, "eq-handshake-block");
+}
+
 }  // namespace
 }  // namespace corca::it

@@ -13,6 +13,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib
   chromium
+  debootstrap systemd systemd-container
 )
 # Node drives the browser test; a node from elsewhere (nodesource) already brings npm, and
 # Debian's npm package would conflict with it, so these are only asked for when node is absent.

@@ -4,8 +4,9 @@
 #   build-asan/  AddressSanitizer and UndefinedBehaviorSanitizer: the core (at -O1), io and the
 #                unit tests, which run there. The sanitizers watch the code the unit tests drive.
 #   build-ci/    no sanitizers, -O1: the programs and the tests that start them (command line,
-#                DDS processes on real Fast DDS, the replay page in a browser) and the layer
-#                checks. Under the sanitizers these processes took four times the CPU.
+#                DDS processes on real Fast DDS, the replay page in a browser), the layer checks
+#                and the package (install, find_package, the .deb in a clean Debian root, whose
+#                first making on a machine is cached in /var/cache/corca-testroot). Under the sanitizers these processes took four times the CPU.
 # Its tests run while build-asan compiles; "build (build-asan)" is the time both took together.
 # Prints the time of each part.
 # CORCA_SKIP_SANITIZE=1 runs every test on the Release build in build/ instead.
@@ -41,7 +42,7 @@ else
   # The core's files share one precompiled header of standard headers in both trees
   # (CORCA_CORE_PCH): parsing them was most of their compile time.
   cmake -S . -B build-ci -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" \
-    "-DCORCA_TESTS=cli;dds;browser;layers" -DCORCA_CORE_PCH=ON >/dev/null
+    "-DCORCA_TESTS=cli;dds;browser;layers;deploy" -DCORCA_CORE_PCH=ON >/dev/null
   cmake --build build-ci -j "$jobs"
   part "build (build-ci: programs, tests)"
   # The build-ci tests in the background, their output and their own time kept for the end.

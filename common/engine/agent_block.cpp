@@ -155,12 +155,14 @@ void AgentBlock::decide(std::int64_t step, LocalBus& bus) {
   handshakeOut_.clear();
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     // A handshake cycle: what arrived, then the tracker's intents (in decide), then publish.
+    // States first: under faults that offers the agent this step's packets, in which the
+    // handshake tokens ride (faulty_delivery.h).
+    bus.deliver(positions_[i], agents_[i].id(), inbox_.states);
     AgentHandshakes* handshakes = agents_[i].handshakes();
     if (handshakes) {
       bus.deliverHandshakes(agents_[i].id(), handshakes->corridors(), handshakeIn_);
       for (const HandshakeToken* t : handshakeIn_) handshakes->receive(*t);
     }
-    bus.deliver(positions_[i], agents_[i].id(), inbox_.states);
     inbox_.claims = agents_[i].corridorToHear() >= 0 ? &bus : nullptr;
     bus.deliverFallback(agents_[i].id(), positions_[i], inbox_.fallback);
     decisions_[i] = agents_[i].decide(

@@ -30,13 +30,16 @@ FaultyDelivery::FaultyDelivery(faults::FaultSpec spec, double dt, double maxSpee
     : model_(std::move(spec)), dt_(dt), rule_{0.0, maxSpeed, 0.0}, line_(dt) {}
 
 void FaultyDelivery::beginStep(std::int64_t step, std::span<const AgentState> states,
-                               std::span<const CorridorToken> tokens) {
+                               std::span<const CorridorToken> tokens,
+                               std::span<const HandshakeToken> handshakes) {
   step_ = step;
   sent_.assign(states.begin(), states.end());
   std::stable_sort(sent_.begin(), sent_.end(),
                    [](const AgentState& a, const AgentState& b) { return a.id < b.id; });
   token_.clear();
   for (const CorridorToken& t : tokens) token_.insert_or_assign(t.agent, t);
+  handshake_.clear();
+  for (const HandshakeToken& t : handshakes) handshake_[t.agent].push_back(t);
 }
 
 FaultyDelivery::Receiver& FaultyDelivery::receiver(std::int32_t self) {
@@ -60,6 +63,7 @@ void FaultyDelivery::receive(std::int32_t self, const Vec2& position, const Fall
     Packet p;
     p.state = s;
     if (const auto t = token_.find(s.id); t != token_.end()) p.token = t->second;
+    if (const auto h = handshake_.find(s.id); h != handshake_.end()) p.handshakes = h->second;
     keepFrom(fb.requests, s.id, p.fallback.requests);
     keepFrom(fb.joins, s.id, p.fallback.joins);
     keepFrom(fb.plans, s.id, p.fallback.plans);
@@ -69,6 +73,7 @@ void FaultyDelivery::receive(std::int32_t self, const Vec2& position, const Fall
   arrivals_.clear();
   line_.take(self, step_, arrivals_);
   r.inbox = FallbackOutbox{};
+  r.handshakes.clear();
   const double now = static_cast<double>(step_) * dt_;
   for (auto& a : arrivals_) {
     Packet& p = a.message;
@@ -82,7 +87,18 @@ void FaultyDelivery::receive(std::int32_t self, const Vec2& position, const Fall
     append(p.fallback.joins, r.inbox.joins);
     append(p.fallback.plans, r.inbox.plans);
     append(p.fallback.progress, r.inbox.progress);
+    r.handshakes.insert(r.handshakes.end(), p.handshakes.begin(), p.handshakes.end());
   }
+}
+
+void FaultyDelivery::handshakes(std::int32_t self, std::span<const std::int32_t> corridors,
+                                std::vector<const HandshakeToken*>& out) const {
+  out.clear();
+  const auto r = receivers_.find(self);
+  if (r == receivers_.end()) return;
+  for (const HandshakeToken& t : r->second.handshakes)
+    if (t.agent != self && std::binary_search(corridors.begin(), corridors.end(), t.corridor))
+      out.push_back(&t);
 }
 
 void FaultyDelivery::states(std::int32_t self, const Vec2& position, double range,

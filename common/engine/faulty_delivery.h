@@ -26,6 +26,7 @@
 #include "common/protocol/corridor_token.h"
 #include "common/protocol/fallback_messages.h"
 #include "common/protocol/messages.h"
+#include "common/protocol/token_handshake.h"
 #include "common/realtime/neighbour_memory.h"
 
 namespace corca {
@@ -38,8 +39,10 @@ class FaultyDelivery {
 
   // A new step: `states` and `tokens` (sorted by corridor, then agent) were sent in the step
   // before `step` and are what the fault-free bus delivers at `step`.
+  // `handshakes`: the step's corridor handshake tokens, which ride in their sender's packet.
   void beginStep(std::int64_t step, std::span<const AgentState> states,
-                 std::span<const CorridorToken> tokens);
+                 std::span<const CorridorToken> tokens,
+                 std::span<const HandshakeToken> handshakes = {});
 
   // Offers this step's publications to agent `self` at `position` (once per step, however often
   // it is asked) and delivers what is due: afterwards states(), tokens() and fallback() answer
@@ -55,6 +58,10 @@ class FaultyDelivery {
   std::vector<CorridorToken> tokens(std::int32_t self, int corridor) const;
   // The fallback messages delivered to `self` at this step.
   void fallback(std::int32_t self, FallbackInbox& out) const;
+  // The handshake tokens of `corridors` (ascending) delivered to `self` at this step, however
+  // late, duplicated or out of order (each handshake keeps the newest of every sender).
+  void handshakes(std::int32_t self, std::span<const std::int32_t> corridors,
+                  std::vector<const HandshakeToken*>& out) const;
 
   const faults::FaultModel& model() const { return model_; }
 
@@ -62,7 +69,8 @@ class FaultyDelivery {
   struct Packet {
     AgentState state;
     std::optional<CorridorToken> token;
-    FallbackOutbox fallback;  // the sender's fallback messages to this receiver
+    FallbackOutbox fallback;                 // the sender's fallback messages to this receiver
+    std::vector<HandshakeToken> handshakes;  // every corridor handshake token it published
   };
   struct Receiver {
     explicit Receiver(const AgingRule& rule) : memory(rule) {}
@@ -70,6 +78,7 @@ class FaultyDelivery {
     // Per sender: the sent step of the newest packet heard and the token it carried.
     std::map<std::int32_t, std::pair<std::int64_t, std::optional<CorridorToken>>> tokens;
     FallbackOutbox inbox;                                             // delivered at step `offered`
+    std::vector<HandshakeToken> handshakes;                           // likewise
     std::int64_t offered = std::numeric_limits<std::int64_t>::min();  // the step last offered
   };
   Receiver& receiver(std::int32_t self);
@@ -80,6 +89,7 @@ class FaultyDelivery {
   std::int64_t step_ = 0;
   std::vector<AgentState> sent_;                 // the step's states, by id
   std::map<std::int32_t, CorridorToken> token_;  // the step's token of each sender
+  std::map<std::int32_t, std::vector<HandshakeToken>> handshake_;  // and its handshake tokens
   faults::DelayLine<Packet> line_;
   std::map<std::int32_t, Receiver> receivers_;
   std::vector<faults::DelayLine<Packet>::Arrival> arrivals_;

@@ -23,6 +23,8 @@ class HandshakeChannel {
   // its own, by corridor then sender.
   void deliver(std::int32_t self, std::span<const std::int32_t> corridors,
                std::vector<const HandshakeToken*>& out) const;
+  // Every token delivered this step, sorted by corridor then agent: what a fault layer carries.
+  std::span<const HandshakeToken> delivered() const { return delivered_; }
 
  private:
   std::vector<HandshakeToken> outbox_;

@@ -69,9 +69,9 @@ void LocalBus::advance() {
   index_.rebuild(positions_);
   fallback_.advance(delivered_);
   // Every state of a round holds for the same step, the one about to be decided.
-  if (faulty_ && !delivered_.empty())
-    faulty_->beginStep(delivered_.front().step, delivered_, tokens_);
   handshakes_.advance();
+  if (faulty_ && !delivered_.empty())
+    faulty_->beginStep(delivered_.front().step, delivered_, tokens_, handshakes_.delivered());
 }
 
 void LocalBus::deliver(const Vec2& position, int self, std::vector<const AgentState*>& out) {

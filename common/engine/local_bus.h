@@ -8,8 +8,8 @@
 
 #include "common/engine/fallback_bus.h"
 #include "common/engine/faulty_delivery.h"
-#include "common/faults/fault_spec.h"
 #include "common/engine/handshake_channel.h"
+#include "common/faults/fault_spec.h"
 #include "common/orca/neighbour_grid.h"
 #include "common/protocol/claim_digest.h"
 #include "common/protocol/corridor_token.h"
@@ -60,7 +60,11 @@ class LocalBus final : public ClaimVerdicts {
   void publish(HandshakeToken token) { handshakes_.publish(std::move(token)); }
   void deliverHandshakes(std::int32_t self, std::span<const std::int32_t> corridors,
                          std::vector<const HandshakeToken*>& out) const {
-    handshakes_.deliver(self, corridors, out);
+    // Under faults they ride in their sender's packet; deliver() offered this step's packets.
+    if (faulty_)
+      faulty_->handshakes(self, corridors, out);
+    else
+      handshakes_.deliver(self, corridors, out);
   }
 
  private:

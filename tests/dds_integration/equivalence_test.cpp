@@ -131,6 +131,15 @@ TEST(FaultyEquivalenceBlocks, CorcaGapEveryFaultFourAgentsPerProcess) {
   checkFaultyLaunch(instance, kEveryFault, 216, 4, "eqf-block");
 }
 
+// The corridor handshake under faults: its tokens ride in their sender's packet, with its fate,
+// in-process and over DDS alike (faulty_delivery.h). Domain 217.
+TEST(FaultyEquivalenceBlocks, CorcaHandshakeGapUnderLatencyAndLoss) {
+  Instance instance = kInstances[0];
+  instance.algo = "corca";
+  instance.extra = {"--token-protocol", "handshake"};
+  checkFaultyLaunch(instance, kFaults, 217, 3, "eqf-handshake");
+}
+
 // The corridor handshake over DDS: its tokens travel in the bundles, addressed to every user of
 // their corridor, and the run is the in-process one bit for bit. Domains 141 and 142.
 TEST(EquivalenceHandshake, CorcaGapOneAgentPerProcess) {

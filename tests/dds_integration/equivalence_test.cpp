@@ -112,8 +112,10 @@ class FaultyEquivalence : public ::testing::TestWithParam<std::size_t> {};
 TEST_P(FaultyEquivalence, LaunchEqualsInProcessUnderLatencyAndLoss) {
   Instance instance = kInstances[0];
   instance.algo = kAlgos[GetParam()];
-  instance.maxSteps = 4000;  // ORCA* under delay may otherwise go on to the 30000-step limit
-  checkFaultyLaunch(instance, kFaults, 210 + static_cast<int>(GetParam()), 1,
+  // The instance's 600 steps, as without faults: identity holds step by step, and ORCA* under
+  // delay would otherwise go on to the 30000-step limit. Three agents a process: a fault is drawn
+  // per pair of agents, whatever the processes.
+  checkFaultyLaunch(instance, kFaults, 210 + static_cast<int>(GetParam()), 3,
                     "eqf-" + instance.algo);
 }
 

@@ -196,10 +196,7 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
   combinedRadii.clear();
   bool stop = false;
   if (selected_.uncertain) {
-    // Keep clear of everywhere an aged neighbour may have got to since its state. Inside that
-    // disc ORCA's collision case would push the agent out within a step, at full speed and
-    // perhaps into someone else, away from a place the neighbour is most likely not at: the
-    // disc is shrunk to touch the agent instead, which forbids only coming nearer. A silent
+    // Keep clear of everywhere an aged neighbour may have got to since its state. A silent
     // neighbour's disc grows at max speed, faster than the agent can leave it: once it could
     // reach the agent within a cycle, the agent stops (the neighbour, if alive, sees it stand).
     const double body = 2.0 * world.params.velocityRadius();
@@ -207,10 +204,8 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
     const double silent = world.params.maxSpeed * kSilentAfterSeconds;
     for (const AgentState* s : selected_.states) {
       const double apart = (s->position - self.position).norm();
-      double combined = body + s->uncertainty;
-      if (s->uncertainty > 0.0 && apart < combined) combined = std::max(body, apart);
       if (s->uncertainty > silent && apart < body + s->uncertainty + step) stop = true;
-      combinedRadii.push_back(combined);
+      combinedRadii.push_back(body + s->uncertainty);
     }
   }
   d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,

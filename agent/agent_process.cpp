@@ -11,6 +11,7 @@
 #include "common/engine/agent_block.h"
 #include "common/engine/audience.h"
 #include "common/membership/tick_follower.h"
+#include "common/membership/wall_membership.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
@@ -228,17 +229,11 @@ class AgentProcess {
   // Final: a restarted process's agents are not taken back into the others' groups.
   void noteLosses(const idl::Tick& tick) {
     if (!block_->handshaking()) return;
-    std::vector<bool> hosted(fleet_.tasks.size(), false);
-    for (std::size_t p = 0; p < tick.process_first().size() && p < tick.process_count().size(); ++p)
-      for (std::int32_t id = tick.process_first()[p];
-           id < tick.process_first()[p] + tick.process_count()[p]; ++id)
-        if (id >= 0 && static_cast<std::size_t>(id) < hosted.size())
-          hosted[static_cast<std::size_t>(id)] = true;
-    if (lost_.empty()) lost_.assign(hosted.size(), false);
-    for (std::size_t id = 0; id < hosted.size(); ++id) {
-      if (hosted[id] || lost_[id]) continue;
-      lost_[id] = true;
-      block_->memberLost(static_cast<std::int32_t>(id));
+    if (lost_.empty()) lost_.assign(fleet_.tasks.size(), false);
+    for (std::int32_t id : membership::agentsOutside(fleet_.tasks.size(), dds::layoutOf(tick))) {
+      if (lost_[static_cast<std::size_t>(id)]) continue;
+      lost_[static_cast<std::size_t>(id)] = true;
+      block_->memberLost(id);
       spdlog::warn("{}: agent {} lost at step {}: its corridor claims no longer hold",
                    blockName(options_.first, options_.count), id, tick.step());
     }

@@ -204,11 +204,8 @@ class WallAgent {
   // verdict, membership/wall_membership.h): their robots have stopped, so they are frozen where
   // they could be by now, and never move again in this agent's view.
   void noteLosses(const idl::Tick& tick) {
-    std::vector<membership::HostedBlock> layout;
-    for (std::size_t p = 0; p < tick.process_first().size() && p < tick.process_count().size(); ++p)
-      layout.push_back({tick.process_first()[p], tick.process_count()[p], 0, {}});
     const double now = wallNow() * options_.speed;
-    for (std::int32_t id : membership::agentsOutside(fleet_.tasks.size(), layout)) {
+    for (std::int32_t id : membership::agentsOutside(fleet_.tasks.size(), dds::layoutOf(tick))) {
       if (!lost_.insert(id).second) continue;
       if (block_->hosts(id)) {
         // The others treat its robots as stopped for good: make it so before leaving.

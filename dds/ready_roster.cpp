@@ -15,6 +15,14 @@ membership::PeerId peerOf(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) 
   return peer;
 }
 
+std::vector<membership::HostedBlock> layoutOf(const idl::Tick& tick) {
+  std::vector<membership::HostedBlock> layout;
+  const std::size_t n = std::min(tick.process_first().size(), tick.process_count().size());
+  for (std::size_t p = 0; p < n; ++p)
+    layout.push_back({tick.process_first()[p], tick.process_count()[p], 0, {}});
+  return layout;
+}
+
 membership::ReadyNote noteOf(const idl::Ready& note) {
   return {note.first_agent(), note.agent_count(), note.run_id(), note.pid()};
 }

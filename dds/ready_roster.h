@@ -23,6 +23,8 @@ using membership::idList;
 
 membership::PeerId peerOf(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
 membership::ReadyNote noteOf(const idl::Ready& note);
+// The live processes a tick announces (first agent and count; no host), in its order.
+std::vector<membership::HostedBlock> layoutOf(const idl::Tick& tick);
 
 class ReadyRoster {
  public:

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <iostream>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -20,6 +19,7 @@
 #include "common/membership/run_membership.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
+#include "dds/peer_events.h"
 #include "dds/process_main.h"
 #include "dds/ready_roster.h"
 #include "dds/take.h"
@@ -34,20 +34,11 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
-using Prefix = eprosima::fastrtps::rtps::GuidPrefix_t;
-using membership::PeerId;
 using membership::RunMembership;
 using membership::StepActions;
 using membership::Verdict;
 
 using dds::idList;
-
-// A participant gone from discovery (gone) or found again, as Fast DDS reported it and when.
-struct PeerEvent {
-  PeerId peer;
-  bool gone = false;
-  membership::Time at = 0;
-};
 
 class SimHost {
  public:
@@ -58,13 +49,8 @@ class SimHost {
     statesReader_ = participant_.reader(dds::TopicKind::kStates, wakeup_);
     tickWriter_ = participant_.writer(dds::TopicKind::kTick);
     readyWriter_ = participant_.writer(dds::TopicKind::kReady);
-    participant_.onPeerChange([this](const Prefix& prefix, bool gone) {
-      {
-        std::lock_guard lock(peerMutex_);
-        peerEvents_.push_back({dds::peerOf(prefix), gone, now()});
-      }
-      wakeup_.notify();
-    });
+    peers_.listen(
+        participant_, [this] { return now(); }, &wakeup_);
   }
 
   int run() {
@@ -144,21 +130,6 @@ class SimHost {
                         options_.tolerateLoss);
   }
 
-  // Hands what discovery reported since the last call to the membership protocol.
-  void feedPeerEvents() {
-    std::vector<PeerEvent> events;
-    {
-      std::lock_guard lock(peerMutex_);
-      events.swap(peerEvents_);
-    }
-    for (const PeerEvent& e : events) {
-      if (e.gone)
-        membership_->peerGone(e.peer, e.at);
-      else
-        membership_->peerBack(e.peer);
-    }
-  }
-
   // Ready notes seen mid-run: a restarted process announcing itself, or a stranger.
   void feedReadyNotes() {
     for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader_)) {
@@ -221,7 +192,7 @@ class SimHost {
         }
       }
       feedReadyNotes();
-      feedPeerEvents();
+      peers_.feed(*membership_);
       StepActions actions = membership_->poll(now(), stop_);
       carryOut(actions, step);
       if (actions.abort) return actions.abort;
@@ -408,8 +379,7 @@ class SimHost {
   std::map<std::int64_t, std::map<std::int32_t, idl::StateBundle>> inbox_;
   std::vector<Vec2> positions_;
   std::vector<Vec2> velocities_;
-  std::mutex peerMutex_;
-  std::vector<PeerEvent> peerEvents_;  // from Fast DDS's thread, not yet fed
+  dds::PeerEvents peers_;  // discovery's news, not yet fed
   // The latest bundle per block from a participant that does not host it (yet).
   std::map<std::int32_t, idl::StateBundle> strangers_;
   Clock::time_point processStart_ = Clock::now();

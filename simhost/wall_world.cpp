@@ -15,7 +15,6 @@
 #include <deque>
 #include <iostream>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -34,6 +33,7 @@
 #include "dds/base_link.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
+#include "dds/peer_events.h"
 #include "dds/process_main.h"
 #include "dds/ready_roster.h"
 #include "dds/robot_link.h"
@@ -71,11 +71,7 @@ class WallWorld {
     statesReader_ = participant_.reader(dds::TopicKind::kStates, wakeup_);
     tickWriter_ = participant_.writer(dds::TopicKind::kTick);
     readyWriter_ = participant_.writer(dds::TopicKind::kReady);
-    participant_.onPeerChange(
-        [this](const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, bool gone) {
-          std::lock_guard lock(peerMutex_);
-          peerEvents_.push_back({dds::peerOf(prefix), gone, wallNow()});
-        });
+    peers_.listen(participant_, [this] { return wallNow(); });
   }
 
   int run() {
@@ -177,17 +173,7 @@ class WallWorld {
   // (membership/wall_membership.h). Returns the verdict that ends the run, if any: a loss without
   // --tolerate-loss.
   std::optional<membership::Verdict> checkLosses() {
-    std::vector<PeerEvent> events;
-    {
-      std::lock_guard lock(peerMutex_);
-      events.swap(peerEvents_);
-    }
-    for (const PeerEvent& e : events) {
-      if (e.gone)
-        membership_->peerGone(e.peer, e.at);
-      else
-        membership_->peerBack(e.peer);
-    }
+    peers_.feed(*membership_);
     const std::vector<std::int32_t> fresh = membership_->poll(wallNow());
     if (fresh.empty()) return std::nullopt;
     spdlog::warn("lost {} (no news for {} s)", membership::idList(fresh),
@@ -495,13 +481,7 @@ class WallWorld {
   std::vector<membership::HostedBlock> blocks_;
   std::optional<membership::WallMembership> membership_;
   std::optional<membership::Verdict> verdict_;  // what ended the run, when membership did
-  struct PeerEvent {
-    membership::PeerId peer;
-    bool gone = false;
-    double at = 0.0;  // wallNow()
-  };
-  std::mutex peerMutex_;
-  std::vector<PeerEvent> peerEvents_;  // from Fast DDS's thread, not yet fed
+  dds::PeerEvents peers_;  // discovery's news (dated by wallNow()), not yet fed
   std::optional<RunMonitor> monitor_;
   std::vector<Body> bodies_;
   std::vector<std::unique_ptr<dds::BaseLink>> bases_;     // per robot played here, its interface

@@ -48,7 +48,7 @@ class WallMembership {
 };
 
 // The agents of a fleet of `agents` that no block of `layout` hosts, ascending: what an agent
-// reads from a wall-clock tick's layout (the lost are left out of it).
+// reads from a tick's layout, lock-step or wall clock (the lost are left out of it).
 std::vector<std::int32_t> agentsOutside(std::size_t agents, const std::vector<HostedBlock>& layout);
 
 }  // namespace corca::membership

@@ -263,13 +263,11 @@ void checkRobotConf(const ConfFile& file, const RobotFlags& robot) {
   try {
     interfaceOf(robot, 0);
   } catch (const BadRobotInterface& e) {
-    // "--cmd-topic: topic ... has ...": the key is the flag's name, the rest what is wrong.
-    const std::string what = e.what();
-    const auto colon = what.find(": ");
-    if (what.rfind("--", 0) != 0 || colon == std::string::npos) return;  // the program says it
-    std::string key = what.substr(2, colon - 2);
+    // The conf's key is the flag's name (--cmd-topic is cmd_topic).
+    if (e.parameter().rfind("--", 0) != 0) return;  // the program says it
+    std::string key = e.parameter().substr(2);
     std::replace(key.begin(), key.end(), '-', '_');
-    if (file.has(key)) file.fail(key, what.substr(colon + 2));
+    if (file.has(key)) file.fail(key, e.problem());
   }
 }
 

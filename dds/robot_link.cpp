@@ -21,8 +21,7 @@ using eprosima::fastrtps::types::ReturnCode_t;
 constexpr int kRosDepth = 10;
 
 std::string checkedFrame(const std::string& frame, const char* parameter) {
-  if (auto error = robot::frameIdError(frame))
-    throw BadRobotInterface(std::string(parameter) + ": " + *error);
+  if (auto error = robot::frameIdError(frame)) throw BadRobotInterface(parameter, *error);
   return frame;
 }
 
@@ -54,12 +53,12 @@ RobotTopics resolveTopics(const RobotInterfaceOptions& options) {
   const robot::NameResult ns = robot::normaliseNamespace(options.ns);
   if (!ns.ok()) throw BadRobotInterface(ns.error);
   const robot::NameResult command = robot::resolveTopic(ns.name, options.command_topic);
-  if (!command.ok()) throw BadRobotInterface("command topic: " + command.error);
+  if (!command.ok()) throw BadRobotInterface("command topic", command.error);
   std::string poseTopic = options.pose_topic;
   if (poseTopic.empty())
     poseTopic = options.pose_source == PoseSource::kOdometry ? "odom" : "amcl_pose";
   const robot::NameResult pose = robot::resolveTopic(ns.name, poseTopic);
-  if (!pose.ok()) throw BadRobotInterface("pose topic: " + pose.error);
+  if (!pose.ok()) throw BadRobotInterface("pose topic", pose.error);
   checkedFrame(options.base_frame, "base frame");
   checkedFrame(options.odom_frame, "odometry frame");
   checkedFrame(options.map_frame, "map frame");
@@ -73,22 +72,22 @@ RobotInterfaceOptions interfaceOf(const RobotFlags& flags, std::int32_t id) {
   RobotInterfaceOptions o;
   const auto [nsFlag, ns] = named("--robot-ns", flags.ns);
   const robot::NameResult normal = robot::normaliseNamespace(ns);
-  if (!normal.ok()) throw BadRobotInterface(std::string(nsFlag) + ": " + normal.error);
+  if (!normal.ok()) throw BadRobotInterface(nsFlag, normal.error);
   o.ns = ns;
   const auto type = commandTypeOf(flags.commandType);
   if (!type)
-    throw BadRobotInterface("--cmd-type: '" + flags.commandType +
-                            "' is not twist or twist_stamped");
+    throw BadRobotInterface("--cmd-type",
+                            "'" + flags.commandType + "' is not twist or twist_stamped");
   o.command_type = *type;
   const auto source = poseSourceOf(flags.poseSource);
   if (!source)
-    throw BadRobotInterface("--pose-source: '" + flags.poseSource + "' is not odom or map_pose");
+    throw BadRobotInterface("--pose-source", "'" + flags.poseSource + "' is not odom or map_pose");
   o.pose_source = *source;
   const auto topic = [&](const char* flag, const std::string& pattern) {
     const auto [name, value] = named(flag, pattern);
     if (value.empty()) return value;
     const robot::NameResult r = robot::resolveTopic(normal.name, value);
-    if (!r.ok()) throw BadRobotInterface(std::string(name) + ": " + r.error);
+    if (!r.ok()) throw BadRobotInterface(name, r.error);
     return value;
   };
   o.command_topic = topic("--cmd-topic", flags.commandTopic);

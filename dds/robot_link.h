@@ -51,6 +51,19 @@ struct RobotInterfaceOptions {
 class BadRobotInterface : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
+  // "<parameter>: <problem>"; parameter() and problem() give the two parts.
+  BadRobotInterface(const std::string& parameter, const std::string& problem)
+      : std::invalid_argument(parameter + ": " + problem),
+        parameter_(parameter),
+        problem_(problem) {}
+  // The parameter (a flag such as "--cmd-topic" where interfaceOf checked it); empty when the
+  // message names none.
+  const std::string& parameter() const { return parameter_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string parameter_;
+  std::string problem_;
 };
 
 // The interface's DDS topic names ("rt/robot1/cmd_vel"); throws BadRobotInterface.

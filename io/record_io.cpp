@@ -16,14 +16,25 @@ RecordWriter::RecordWriter(const std::string& path, const proto::RecordHeader& h
                            const std::string& shownAs)
     : path_(shownAs.empty() ? path : shownAs), out_(path, std::ios::binary | std::ios::trunc) {
   if (!out_) throw std::runtime_error("cannot write record file " + path_);
-  stream_ = std::make_unique<google::protobuf::io::OstreamOutputStream>(&out_);
-  if (!google::protobuf::util::SerializeDelimitedToZeroCopyStream(header, stream_.get())) {
-    throw std::runtime_error("cannot write record file " + path_);
-  }
+  put(header);
 }
 
-RecordWriter::~RecordWriter() {
-  stream_.reset();  // flushes buffered frames into the ofstream before it closes
+RecordWriter::~RecordWriter() = default;
+
+// Each message reaches the file whole before the next step (encoded first, then one write):
+// a process killed at any moment leaves a record that reads up to its last frame (issue 24,
+// item 4), and a full disk shows at the frame it hit.
+void RecordWriter::put(const google::protobuf::MessageLite& message) {
+  std::string bytes;
+  bool encoded = false;
+  {
+    google::protobuf::io::StringOutputStream stream(&bytes);
+    encoded = google::protobuf::util::SerializeDelimitedToZeroCopyStream(message, &stream);
+  }
+  if (!encoded || !out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size())) ||
+      !out_.flush()) {
+    throw std::runtime_error("cannot write record file " + path_);
+  }
 }
 
 namespace {
@@ -106,9 +117,7 @@ void checkFrame(const proto::RecordFrame& f, const proto::RecordHeader& h, std::
 }  // namespace
 
 void RecordWriter::finish() {
-  // The stream's buffer goes to the ofstream, then the ofstream's to the file: a full disk may
-  // only show at the very last flush or at close.
-  stream_.reset();
+  // Every frame was flushed as it came; a failure may still show at close.
   out_.flush();
   const bool flushed = static_cast<bool>(out_);
   out_.close();
@@ -116,9 +125,7 @@ void RecordWriter::finish() {
 }
 
 void RecordWriter::write(const proto::RecordFrame& frame) {
-  if (!google::protobuf::util::SerializeDelimitedToZeroCopyStream(frame, stream_.get())) {
-    throw std::runtime_error("cannot write record file " + path_);
-  }
+  put(frame);
 }
 
 void RecordState::apply(const proto::RecordFrame& frame) {

@@ -10,8 +10,8 @@
 
 #include "io/proto/record.pb.h"
 
-namespace google::protobuf::io {
-class OstreamOutputStream;
+namespace google::protobuf {
+class MessageLite;
 }
 
 namespace corca::io {
@@ -28,9 +28,9 @@ class RecordWriter {
   void finish();
 
  private:
+  void put(const google::protobuf::MessageLite& message);
   std::string path_;
   std::ofstream out_;
-  std::unique_ptr<google::protobuf::io::OstreamOutputStream> stream_;
 };
 
 // The full per-agent picture of a run at one frame: frames carry waypoints and tokens only for

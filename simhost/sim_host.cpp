@@ -88,23 +88,31 @@ class SimHost {
     const auto start = Clock::now();
     startupSeconds_ = std::chrono::duration<double>(start - processStart_).count();
     std::int64_t step = 0;
-    while (!abort && !monitor_->finished() && !stop_) {
-      if (options_.realtime) {
-        std::this_thread::sleep_until(
-            start +
-            std::chrono::duration<double>(static_cast<double>(step) * params.dt / options_.speed));
+    // From here on every way out writes a result naming its reason (issue 24, item 4): a signal,
+    // an error while stepping, as well as the run's own end.
+    try {
+      while (!abort && !monitor_->finished() && !stop_) {
+        if (options_.realtime) {
+          std::this_thread::sleep_until(start +
+                                        std::chrono::duration<double>(static_cast<double>(step) *
+                                                                      params.dt / options_.speed));
+        }
+        publishTick(step, false, "");
+        abort = collect(step + 1);
+        if (abort) break;
+        ++step;
+        observe(step);
+        if (record_) {
+          encoder_.noteContacts(*monitor_);
+          if (step % options_.recordEvery == 0 || monitor_->finished()) recordFrame(step);
+        }
+        if (membership_->onlyLostRemain(monitor_->atGoal())) break;
       }
-      publishTick(step, false, "");
-      abort = collect(step + 1);
-      if (abort) break;
-      ++step;
-      observe(step);
-      if (record_) {
-        encoder_.noteContacts(*monitor_);
-        if (step % options_.recordEvery == 0 || monitor_->finished()) recordFrame(step);
-      }
-      if (membership_->onlyLostRemain(monitor_->atGoal())) break;
+    } catch (const std::exception& e) {
+      abort = Verdict{"internal_error", "at step " + std::to_string(step) + ": " + e.what(), {}};
     }
+    if (!abort && stop_ && !monitor_->finished())
+      abort = Verdict{"interrupted", "stopped by a signal at step " + std::to_string(step), {}};
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     return finish(step, wall, abort);
   }
@@ -346,7 +354,7 @@ class SimHost {
     const std::string line = io::toJson(result);
     std::cout << line << "\n" << std::flush;
     if (!options_.resultPath.empty()) io::writeTextFile(options_.resultPath, line + "\n");
-    const int code = aborted ? kExitRuntime : kExitOk;
+    const int code = stop_ ? kExitInterrupted : aborted ? kExitRuntime : kExitOk;
     if (aborted) std::cerr << "corca-simhost: error: " << abort->detail << "\n";
     if (record_) record_.reset();  // flushed and closed before leaving
     if (dds::canLeaveNow(options_.process.bus.transport)) dds::leaveNow(code);

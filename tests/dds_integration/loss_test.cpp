@@ -109,9 +109,10 @@ TEST(Loss, CtrlCStopsEveryProcess) {
   TempDir dir("ctrlc");
   Instance instance = kSmall;
   instance.maxSteps = 600;  // a minute of real time: it is still running when interrupted
-  Child launch(
-      launchArgs(instance, kDomain, {"--realtime", "--log-level", "info", "--logs", dir / "logs"}),
-      dir / "launch.out", dir / "launch.err");
+  Child launch(launchArgs(instance, kDomain,
+                          {"--realtime", "--log-level", "info", "--logs", dir / "logs", "--record",
+                           dir / "run.rec"}),
+               dir / "launch.out", dir / "launch.err");
   EXPECT_TRUE(awaitText(dir.path() / "logs" / "simhost.log", "; stepping"));
   std::this_thread::sleep_for(1s);
   EXPECT_EQ(domainProcesses(kDomain, "--id", "0").size(), 1u) << describe(domainProcesses(kDomain));
@@ -120,6 +121,45 @@ TEST(Loss, CtrlCStopsEveryProcess) {
   EXPECT_EQ(launch.exitCode(20s), 130) << launch.stderr_text();
   EXPECT_NE(launch.stderr_text().find("interrupted"), std::string::npos) << launch.stderr_text();
   EXPECT_TRUE(awaitDomainEmpty(kDomain, 2s).empty()) << describe(domainProcesses(kDomain));
+  // The user still gets the run's result, naming why and where it stopped, and its record.
+  const auto result = parseResult(launch.stdout_text());
+  ASSERT_TRUE(result.has_value()) << launch.stdout_text() << launch.stderr_text();
+  EXPECT_EQ(result->stop_reason(), "interrupted");
+  EXPECT_FALSE(result->success());
+  EXPECT_GT(result->steps(), 0);
+  EXPECT_LT(result->steps(), instance.maxSteps);
+  const Output inspect = runToEnd({kCorca, "inspect", dir / "run.rec"}, dir, "inspect");
+  EXPECT_EQ(inspect.code, 0) << inspect.err;
+}
+
+// A sim host killed outright writes no result, but its record reads up to the last frame it
+// wrote, and the launch names what died.
+TEST(Loss, AKilledSimHostLeavesItsRecordReadable) {
+  constexpr int kDomain = 174;
+  DomainGuard guard(kDomain);
+  TempDir dir("simhost-kill");
+  Instance instance = kSmall;
+  instance.maxSteps = 600;
+  Child launch(launchArgs(instance, kDomain,
+                          {"--realtime", "--log-level", "info", "--logs", dir / "logs", "--record",
+                           dir / "run.rec"}),
+               dir / "launch.out", dir / "launch.err");
+  EXPECT_TRUE(awaitText(dir.path() / "logs" / "simhost.log", "; stepping"));
+  std::this_thread::sleep_for(1s);
+  std::vector<pid_t> simhost;
+  for (const pid_t pid : domainProcesses(kDomain))
+    if (!cmdline(pid).empty() && cmdline(pid)[0].ends_with("corca-simhost")) simhost.push_back(pid);
+  ASSERT_EQ(simhost.size(), 1u) << describe(domainProcesses(kDomain));
+  EXPECT_EQ(::kill(simhost[0], SIGKILL), 0);
+  EXPECT_EQ(launch.exitCode(20s), 4) << launch.stderr_text();
+  EXPECT_NE(launch.stderr_text().find("corca-simhost died of signal 9"), std::string::npos)
+      << launch.stderr_text();
+  EXPECT_TRUE(awaitDomainEmpty(kDomain, 2s).empty()) << describe(domainProcesses(kDomain));
+  // The last frame it shows is one the sim host stepped to before the kill.
+  const Output inspect = runToEnd({kCorca, "inspect", dir / "run.rec"}, dir, "inspect");
+  EXPECT_EQ(inspect.code, 0) << inspect.err;
+  EXPECT_NE(inspect.out.find("corca step "), std::string::npos) << inspect.out;
+  EXPECT_EQ(inspect.out.find("corca step 0\n"), std::string::npos) << inspect.out;
 }
 
 }  // namespace

@@ -221,12 +221,15 @@ class Launch {
     std::string failureText;
     long peakRssKb = 0;
     double cpuSeconds = 0.0;  // sim host and agents: the load-independent cost of the run
+    bool interrupted = false;
     while (group_.running() > 0) {
       if (process::StopSignals::stopped()) {
+        // The sim host answers SIGTERM with a result naming the step it stopped at, which the
+        // user still gets below.
         group_.stopAll(std::chrono::milliseconds(3000));
         std::fprintf(stderr, "corca: launch interrupted; every process stopped\n");
-        cleanup();
-        return kExitInterrupted;
+        interrupted = true;
+        break;
       }
       auto exit = group_.waitAny(std::chrono::milliseconds(50));
       if (!exit) continue;
@@ -267,6 +270,7 @@ class Launch {
       std::fprintf(stderr, "corca: error: %s\n",
                    failureText.empty() ? "the sim host wrote no result" : failureText.c_str());
       cleanup();
+      if (interrupted) return kExitInterrupted;
       return failure == kExitInvalidInput || failure == kExitUsage ? failure : kExitRuntime;
     }
     proto::RunResult result;
@@ -293,6 +297,7 @@ class Launch {
       std::printf("  record: %s\n", flags_.record.c_str());
     if (!failureText.empty()) std::fprintf(stderr, "corca: error: %s\n", failureText.c_str());
     cleanup();
+    if (interrupted) return kExitInterrupted;
     return failure == 0 ? kExitOk : kExitRuntime;
   }
 

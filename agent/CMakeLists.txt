@@ -1,5 +1,5 @@
 add_executable(corca-agent main.cpp agent_process.cpp wall_agent.cpp agent_conf.cpp)
-target_link_libraries(corca-agent PRIVATE corca_dds corca_engine corca_kinematics corca_realtime)
+target_link_libraries(corca-agent PRIVATE corca_dds corca_engine corca_intake corca_kinematics corca_realtime)
 corca_unity(corca-agent)
 corca_layer(agent TARGET corca-agent SOURCES agent)
 install(TARGETS corca-agent RUNTIME DESTINATION bin)

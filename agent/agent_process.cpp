@@ -10,6 +10,7 @@
 
 #include "common/engine/agent_block.h"
 #include "common/engine/audience.h"
+#include "common/intake/sample_gate.h"
 #include "common/membership/tick_follower.h"
 #include "common/membership/wall_membership.h"
 #include "dds/convert.h"
@@ -67,6 +68,8 @@ class AgentProcess {
     book_.emplace(fleet_.world->params, fleet_.plan);
     bus_.emplace(busFor(*fleet_.world));
     bus_->setFaults(options_.faults, fleet_.world->params.dt, fleet_.world->params.maxSpeed);
+    gate_.emplace(intake::boundsOf(fleet_.world->grid, fleet_.world->params.maxSpeed),
+                  fleet_.tasks.size());
 
     idl::Ready ready;
     ready.first_agent(options_.first);
@@ -102,6 +105,7 @@ class AgentProcess {
         initial.reset();
       }
       if (!gatherBundles(*tick)) return kExitInterrupted;
+      for (const membership::HostedBlock& b : dds::layoutOf(*tick)) blocks_[b.first] = b.count;
       noteLosses(*tick);
       advance(step);
       readPositions(*tick);
@@ -211,7 +215,8 @@ class AgentProcess {
     LocalBus& bus = *bus_;
     block_->publishTo(bus, step);
     for (const idl::StateBundle& b : pending_[step]) {
-      for (const idl::AgentState& s : b.states()) bus.publish(dds::fromIdl(s));
+      for (const idl::AgentState& s : b.states())
+        if (const auto state = admitted(s, b.first_agent())) bus.publish(*state);
       for (const idl::CorridorToken& t : b.tokens()) bus.publish(dds::fromIdl(t));
       for (const idl::HandshakeToken& t : b.handshakes())
         if (auto token = dds::fromIdl(t)) bus.publish(std::move(*token));
@@ -227,6 +232,33 @@ class AgentProcess {
   // process hosts in the tick is lost (its process is gone and the sim host stands its robot
   // still), which drops its claims and the acknowledgements asked of it (token_handshake.h).
   // Final: a restarted process's agents are not taken back into the others' groups.
+  // A neighbour's state as the gate lets it through; a rejected one is logged once per sender.
+  std::optional<AgentState> admitted(const idl::AgentState& raw, std::int32_t senderFirst) {
+    const AgentState s = dds::fromIdl(raw);
+    const auto block = blocks_.find(senderFirst);
+    const intake::SenderBlock sender{senderFirst, block == blocks_.end() ? 0 : block->second};
+    const intake::GateAnswer answer =
+        gate_->admit(s, static_cast<double>(s.step) * fleet_.world->params.dt, sender);
+    if (answer.admission == intake::Admission::kAccepted) {
+      lastAccepted_[s.id] = s;
+      return s;
+    }
+    if (answer.firstFromSender)
+      spdlog::warn("{}: dropping a state from the process of agent {}: {} (further ones counted)",
+                   blockName(options_.first, options_.count), senderFirst, answer.reason);
+    // A broken state of a real neighbour must not make it vanish: it stands where it was last
+    // credibly seen, as the sim host stands a lost process's robots.
+    const auto last = lastAccepted_.find(s.id);
+    if (answer.admission == intake::Admission::kStale || last == lastAccepted_.end() ||
+        s.id < sender.first || s.id >= sender.first + sender.count)
+      return std::nullopt;
+    AgentState still = last->second;
+    still.step = s.step;
+    still.velocity = Vec2::Zero();
+    still.preferredVelocity = Vec2::Zero();
+    return still;
+  }
+
   void noteLosses(const idl::Tick& tick) {
     if (!block_->handshaking()) return;
     if (lost_.empty()) lost_.assign(fleet_.tasks.size(), false);
@@ -287,6 +319,8 @@ class AgentProcess {
     bundle.mapf_solve_failures(stats.failed -
                                static_cast<std::int64_t>(block_->timedOutGroups().size()));
     bundle.mapf_solve_ms(1e3 * solveTimer_.seconds);
+    bundle.samples_rejected(gate_ ? gate_->rejected() : 0);
+    bundle.samples_stale(gate_ ? gate_->stale() : 0);
     for (const auto& [initiator, requestStep] : block_->timedOutGroups())
       bundle.mapf_timed_out().push_back(dds::toIdl(FallbackGroupKey{initiator, requestStep}));
     return bundle;
@@ -328,6 +362,11 @@ class AgentProcess {
   std::map<std::int64_t, std::vector<idl::StateBundle>> pending_;
   std::vector<Vec2> lastPositions_;
   std::vector<bool> lost_;  // agents the membership has declared lost (noteLosses)
+  std::optional<intake::SampleGate> gate_;
+  // Every block any tick has announced, first agent -> count: a lost block's ghost bundles still
+  // speak for it.
+  std::map<std::int32_t, std::int32_t> blocks_;
+  std::map<std::int32_t, AgentState> lastAccepted_;
   // Wall clock around the block's -MAPF solves (the core reads no clock).
   struct SolveTimer : SolveObserver {
     void solveStarted(std::size_t) override { start = Clock::now(); }

@@ -20,6 +20,7 @@
 #include "common/config/behaviour.h"
 #include "common/engine/agent_block.h"
 #include "common/engine/audience.h"
+#include "common/intake/sample_gate.h"
 #include "common/kinematics/trackable_velocities.h"
 #include "common/kinematics/velocity_tracker.h"
 #include "common/membership/wall_membership.h"
@@ -56,9 +57,10 @@ constexpr std::int64_t kTokenCycles = 2;
 // m a reported pose may differ from where its predecessor and the speed limit allow: noise.
 constexpr double kPoseSlack = 0.05;
 
-bool finite(const Vec2& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y());
-}
+// m a neighbour's published position may lie beyond where its speed allows since its previous
+// one (common/intake/sample_gate.h): each is a filtered pose (kPoseSlack at either end) moved on
+// by the command the base has not fully followed yet (acceleration limits, actuation delay).
+constexpr double kGateSlack = 0.25;
 
 class WallAgent {
  public:
@@ -90,6 +92,8 @@ class WallAgent {
       block_->useHandshakes(fleet_.plan);
     book_.emplace(params, fleet_.plan);
     memory_.emplace(AgingRule{params.dt, params.maxSpeed, options_.clockSkew});
+    gate_.emplace(intake::boundsOf(fleet_.world->grid, params.maxSpeed, kGateSlack),
+                  fleet_.tasks.size());
     for (const AgentTask& t : fleet_.tasks) known_.push_back(t.start);
     commands_.assign(block_->size(), Vec2::Zero());
     poseTime_.assign(block_->size(), 0.0);
@@ -197,6 +201,8 @@ class WallAgent {
   void takeTicks() {
     for (auto& [tick, info] : dds::takeAll<idl::Tick>(tickReader_))
       if (!tick_ || tick.stop() || tick.time() >= tick_->time()) tick_ = std::move(tick);
+    if (tick_ && !tick_->stop())
+      for (const membership::HostedBlock& b : dds::layoutOf(*tick_)) blocks_[b.first] = b.count;
     if (tick_ && !tick_->stop() && memory_) noteLosses(*tick_);
   }
 
@@ -288,15 +294,22 @@ class WallAgent {
     const auto hearBundle = [&](const idl::StateBundle& b) {
       for (const idl::AgentState& raw : b.states()) {
         const AgentState s = dds::fromIdl(raw);
-        if (block_->hosts(s.id) || s.id < 0 ||
-            static_cast<std::size_t>(s.id) >= fleet_.tasks.size())
-          continue;
-        if (!finite(s.position) || !finite(s.velocity)) {
-          if (badStates_++ == 0)
-            spdlog::warn("{}: ignoring a state of agent {} that is not finite", name(), s.id);
+        if (block_->hosts(s.id)) continue;
+        const double time = static_cast<double>(s.step) * dt;
+        // A rejected state leaves the neighbour's last one ageing in the memory: a disc that
+        // grows at max speed until credible states come again.
+        const auto size = blocks_.find(b.first_agent());
+        const intake::GateAnswer answer = gate_->admit(
+            s, time,
+            intake::SenderBlock{b.first_agent(), size == blocks_.end() ? 0 : size->second});
+        if (answer.admission != intake::Admission::kAccepted) {
+          if (answer.firstFromSender)
+            spdlog::warn(
+                "{}: dropping a state from the process of agent {}: {} (further ones "
+                "counted)",
+                name(), b.first_agent(), answer.reason);
           continue;
         }
-        const double time = static_cast<double>(s.step) * dt;
         if (memory_->hear(s, time, now) == NeighbourMemory::Heard::kClockAhead &&
             clockWarned_.insert(s.id).second)
           spdlog::warn(
@@ -406,6 +419,8 @@ class WallAgent {
     for (const CorridorToken& t : block_->tokens()) bundle.tokens().push_back(dds::toIdl(t, k));
     for (const HandshakeToken& t : block_->handshakeTokens())
       bundle.handshakes().push_back(dds::toIdl(t));
+    bundle.samples_rejected(gate_->rejected());
+    bundle.samples_stale(gate_->stale());
     if (last || k % kStatsCycles == 0) {
       LoopStats stats = timer_->stats();
       stats.stateAge = ageStats_;
@@ -462,7 +477,8 @@ class WallAgent {
   std::map<std::int32_t, std::map<std::int64_t, CorridorToken>> tokens_;  // by sender, cycle
   std::vector<HandshakeToken> handshakesHeard_;  // since the last cycle, any order
   std::set<std::int32_t> clockWarned_;
-  std::int64_t badStates_ = 0;
+  std::optional<intake::SampleGate> gate_;
+  std::map<std::int32_t, std::int32_t> blocks_;  // every block a frame announced: first -> count
 };
 
 }  // namespace

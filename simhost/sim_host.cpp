@@ -16,6 +16,7 @@
 #include "common/config/behaviour.h"
 #include "common/engine/audience.h"
 #include "common/engine/run_monitor.h"
+#include "common/intake/sample_gate.h"
 #include "common/membership/run_membership.h"
 #include "dds/convert.h"
 #include "dds/fleet_setup.h"
@@ -61,6 +62,7 @@ class SimHost {
     std::vector<Vec2> goals;
     for (const AgentTask& t : fleet_.tasks) goals.push_back(t.goal);
     monitor_.emplace(fleet_.world->grid, params, goals);
+    gate_.emplace(intake::boundsOf(fleet_.world->grid, params.maxSpeed), agents_);
     book_.emplace(params, fleet_.plan);
     // Where everyone is before the first bundle: a process lost before it sent one stands here.
     states_.assign(agents_, AgentState{});
@@ -210,11 +212,22 @@ class SimHost {
     tokens_.assign(agents_, std::nullopt);
     handshakes_.clear();
     for (auto& [first, bundle] : inbox_[step]) {
+      const intake::SenderBlock sender{first, blockSize(first)};
       for (const idl::AgentState& s : bundle.states()) {
-        if (s.id() < 0 || static_cast<std::size_t>(s.id()) >= agents_) continue;
-        states_[static_cast<std::size_t>(s.id())] = dds::fromIdl(s);
+        const AgentState state = dds::fromIdl(s);
+        const intake::GateAnswer answer =
+            gate_->admit(state, static_cast<double>(state.step) * fleet_.world->params.dt, sender);
+        if (answer.admission != intake::Admission::kAccepted) {
+          // The referee keeps the agent where it was last credibly seen.
+          if (answer.firstFromSender)
+            spdlog::warn("dropping a state from the process of agent {}: {} (further ones counted)",
+                         first, answer.reason);
+          continue;
+        }
+        states_[static_cast<std::size_t>(s.id())] = state;
         phases_[static_cast<std::size_t>(s.id())] = s.fallback_phase();
       }
+      samples_[first] = {bundle.samples_rejected(), bundle.samples_stale()};
       mapfCounts_[first] = {bundle.mapf_calls(), bundle.mapf_agents(),
                             bundle.mapf_solve_failures()};
       mapfSolveMs_[first] = bundle.mapf_solve_ms();
@@ -228,6 +241,12 @@ class SimHost {
     }
     countConflicts(step);
     return std::nullopt;
+  }
+
+  std::int32_t blockSize(std::int32_t first) const {
+    for (const membership::Block& b : membership_->blocks())
+      if (b.first == first) return b.count;
+    return 0;
   }
 
   // A lost process's agents stand where they were last seen, so the others keep stepping.
@@ -344,6 +363,13 @@ class SimHost {
           static_cast<std::int32_t>(failed + static_cast<std::int64_t>(timedOut_.size())));
     }
     result.set_startup_s(startupSeconds_);
+    std::int64_t rejected = gate_ ? gate_->rejected() : 0, stale = gate_ ? gate_->stale() : 0;
+    for (const auto& [first, counts] : samples_) {
+      rejected += counts[0];
+      stale += counts[1];
+    }
+    result.set_samples_rejected(rejected);
+    result.set_samples_stale(stale);
     for (std::int32_t id : membership_->lost()) result.add_lost_agents(id);
     for (std::int32_t id : membership_->rejoined()) result.add_rejoined_agents(id);
     if (abort) {
@@ -381,7 +407,9 @@ class SimHost {
   std::vector<std::uint8_t> phases_;  // -MAPF: each agent's fallback phase, for the record
   std::map<std::int32_t, std::array<std::int64_t, 3>> mapfCounts_;  // per process, latest
   std::map<std::int32_t, double> mapfSolveMs_;
-  std::set<std::pair<std::int32_t, std::int64_t>> timedOut_;  // groups, each counted once
+  std::optional<intake::SampleGate> gate_;
+  std::map<std::int32_t, std::array<std::int64_t, 2>> samples_;  // per process: rejected, stale
+  std::set<std::pair<std::int32_t, std::int64_t>> timedOut_;     // groups, each counted once
   std::optional<io::RecordWriter> record_;
   io::FrameEncoder encoder_;
   std::map<std::int64_t, std::map<std::int32_t, idl::StateBundle>> inbox_;

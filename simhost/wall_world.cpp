@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -269,6 +270,7 @@ class WallWorld {
     }
     for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
       if (auto stats = dds::loopStatsOf(bundle)) loopStats_[bundle.first_agent()] = *stats;
+      samples_[bundle.first_agent()] = {bundle.samples_rejected(), bundle.samples_stale()};
       for (const idl::AgentState& raw : bundle.states()) {
         if (raw.id() < 0 || static_cast<std::size_t>(raw.id()) >= agents_) continue;
         const AgentState s = dds::fromIdl(raw);
@@ -420,8 +422,10 @@ class WallWorld {
     const auto until = Clock::now() + std::chrono::duration<double>(kFinalStatsSeconds);
     std::uint64_t seen = wakeup_.count();
     while (Clock::now() < until) {
-      for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_))
+      for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
         if (auto stats = dds::loopStatsOf(bundle)) loopStats_[bundle.first_agent()] = *stats;
+        samples_[bundle.first_agent()] = {bundle.samples_rejected(), bundle.samples_stale()};
+      }
       seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
     }
 
@@ -433,6 +437,10 @@ class WallWorld {
     result.set_step_ms_mean(cycle > 0 ? 1e3 * wall / static_cast<double>(cycle) : 0.0);
     result.set_processes(static_cast<std::int32_t>(blocks_.size()));
     result.set_startup_s(startupSeconds_);
+    for (const auto& [first, counts] : samples_) {
+      result.set_samples_rejected(result.samples_rejected() + counts[0]);
+      result.set_samples_stale(result.samples_stale() + counts[1]);
+    }
     if (!cut.empty()) {
       result.set_stop_reason(cut);
       result.set_success(false);
@@ -487,9 +495,10 @@ class WallWorld {
   std::vector<std::unique_ptr<dds::BaseLink>> bases_;     // per robot played here, its interface
   std::vector<std::unique_ptr<dds::RobotLink>> watched_;  // per robot played elsewhere
   std::vector<std::optional<Vec2>> externalPose_;
-  std::vector<AgentState> states_;                     // newest from each agent
-  std::vector<std::optional<CorridorToken>> tokens_;   // and its token
-  std::map<std::int32_t, LoopStats> loopStats_;        // newest per process
+  std::vector<AgentState> states_;                               // newest from each agent
+  std::vector<std::optional<CorridorToken>> tokens_;             // and its token
+  std::map<std::int32_t, std::array<std::int64_t, 2>> samples_;  // per process: rejected, stale
+  std::map<std::int32_t, LoopStats> loopStats_;                  // newest per process
   std::map<std::int32_t, std::int64_t> newestBundle_;  // cycle of each process's newest bundle
   // And each agent's handshake tokens, from its process's newest bundle.
   std::vector<std::vector<HandshakeToken>> handshakes_;

@@ -14,6 +14,7 @@ PACKAGES=(
   python3 python3-matplotlib
   chromium
   debootstrap systemd systemd-container
+  iproute2 nftables iptables libnetfilter-queue-dev
 )
 # Node drives the browser test; a node from elsewhere (nodesource) already brings npm, and
 # Debian's npm package would conflict with it, so these are only asked for when node is absent.

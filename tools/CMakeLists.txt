@@ -44,3 +44,6 @@ target_link_libraries(corca PRIVATE corca_app)
 # its DDS processes next to itself.
 install(TARGETS corca RUNTIME DESTINATION bin)
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/report/report.py DESTINATION share/corca)
+
+# The namespace testbed's kernel faults (tools/netfault).
+add_subdirectory(netfault)

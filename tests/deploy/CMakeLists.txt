@@ -38,3 +38,16 @@ set_tests_properties(deploy.consumer deploy.units deploy.package PROPERTIES RESO
 set_tests_properties(deploy.deb PROPERTIES FIXTURES_REQUIRED corca_deb TIMEOUT 1800 COST 40)
 set_tests_properties(deploy.consumer deploy.exec_start deploy.units deploy.package deploy.deb
                      PROPERTIES LABELS deploy)
+
+# Hosts as network namespaces (issue 23 item 3, issue 22 item 2; deploy/testbed): each case makes
+# its own testbed, named after its process, so they run beside each other and beside the rest.
+#   deploy.testbed_lockstep  three hosts: the lock-step fleet's record and result are corca run's
+#   deploy.testbed_wall      four hosts: a wall-clock fleet across them, solved, 0 contacts
+#   deploy.testbed_netfault  the kernel's drop and delay (nftables, NFQUEUE) between two hosts
+foreach(case lockstep wall netfault)
+  add_test(NAME deploy.testbed_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testbed_test.sh ${case}
+                   ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR}
+                   ${CORCA_DEPLOY_WORK}/testbed_${case})
+  set_tests_properties(deploy.testbed_${case} PROPERTIES LABELS deploy TIMEOUT 180)
+endforeach()

@@ -1,0 +1,144 @@
+#!/usr/bin/env bash
+# Hosts as network namespaces (issue 23 item 3, issue 22 item 2; docs/deploy.md, "The namespace
+# testbed"). Each case makes its own testbed (deploy/testbed/testbed.sh), named after this
+# process so that cases and parallel runs never meet, and removes it however the case ends.
+#
+#   testbed_test.sh lockstep BIN SRC WORK  three hosts: coordinator, sim host, agents; the
+#       lock-step fleet's record equals `corca run`'s byte for byte, its result every outcome;
+#       and a profile that keeps each host to its loopback keeps the hosts apart (the profile is
+#       what carries the traffic, not a shared-memory path between namespaces)
+#   testbed_test.sh wall BIN SRC WORK      four hosts, agents on two: a wall-clock fleet whose
+#       corridor tokens cross hosts is solved, 0 contacts, 0 corridor conflicts
+#   testbed_test.sh netfault BIN SRC WORK  the kernel's faults (netfault.sh) between two agent
+#       hosts: a UDP probe on a DDS data port loses about the drop rate and is delayed by the
+#       latency; a discovery port is untouched; off gives the clean network back
+# Needs root, iproute2, nftables and iptables (scripts/setup.sh). Fails, never skips.
+set -euo pipefail
+case=$1 bin=$2 src=$3 work=$4
+tb=$src/deploy/testbed
+name=ctb$$-$case
+rm -rf "$work"
+mkdir -p "$work"
+fail() {
+  echo "testbed_test $case: FAIL: $*" >&2
+  for log in "$work"/*/*.log; do
+    [ -f "$log" ] && echo "--- $log" >&2 && tail -n 5 "$log" >&2
+  done
+  exit 1
+}
+say() { echo "testbed_test $case: $*"; }
+[ "$(id -u)" = 0 ] || fail "needs root (network namespaces)"
+for tool in ip nft iptables-nft python3; do
+  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup.sh)"
+done
+trap '"$tb/testbed.sh" down "$name"' EXIT
+# CI's machine is loaded (two cores, the suite beside): a 2 s lease has seen a starved process
+# given up as lost at start-up there, which says nothing about the network under test.
+lease=6
+
+# The keys of a result that measure the machine, not the run.
+same_outcome() {
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+fleet, local = (json.load(open(p)) for p in sys.argv[1:3])
+measured = {"runtime", "processes", "plan_s", "wall_s", "step_ms_mean", "step_ms_max",
+            "step_cpu_ms_mean", "startup_s", "agent_peak_rss_mb", "runtime_cpu_s"}
+assert (fleet["runtime"], local["runtime"]) == ("dds", "inprocess"), fleet["runtime"]
+differ = [k for k in sorted((set(fleet) | set(local)) - measured)
+          if fleet.get(k) != local.get(k)]
+assert not differ, {k: (fleet.get(k), local.get(k)) for k in differ}
+print(f"{fleet['steps']} steps, flowtime {fleet['flowtime']}, {fleet['processes']} processes")
+PY
+}
+
+lockstep() {
+  local instance=(--map "$src/data/maps/gap-64-64.map" --scen "$src/data/scens/gap/gap-64-64-1.scen"
+    --algo corca)
+  "$bin/corca" run "${instance[@]}" --agents 24 --record "$work/run.rec" --json >"$work/run.json" ||
+    fail "corca run failed"
+  "$tb/testbed.sh" up "$name" 3 >/dev/null
+  local begin=$SECONDS
+  "$tb/fleet.sh" --testbed "$name" --bin "$bin" --out "$work/fleet" --agents 24 \
+    --agents-per-process 8 --lease-s "$lease" -- "${instance[@]}" ||
+    fail "the fleet across 3 hosts failed"
+  cmp "$work/run.rec" "$work/fleet/run.rec" || fail "the fleet's record differs from corca run's"
+  local summary
+  summary=$(same_outcome "$work/fleet/result.json" "$work/run.json") ||
+    fail "the fleet's result differs from corca run's"
+  say "3 hosts, the record and result of corca run ($summary; $((SECONDS - begin)) s)"
+  grep -qx "coordinator@h0" "$work/fleet/placement.txt" &&
+    grep -qx "simhost@h1" "$work/fleet/placement.txt" &&
+    [ "$(grep -c '^agent-.*@h2$' "$work/fleet/placement.txt")" = 3 ] ||
+    fail "placement: $(tr '\n' ' ' <"$work/fleet/placement.txt")"
+
+  # Loopback only: every host can talk to itself and to no other, so the fleet must not meet.
+  local only='<interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>'
+  sed "s|<type>UDPv4</type>|<type>UDPv4</type>$only|" "$src/deploy/fastdds-network.xml" \
+    >"$work/loopback.xml"
+  grep -q interfaceWhiteList "$work/loopback.xml" || fail "could not write the loopback profile"
+  if "$tb/fleet.sh" --testbed "$name" --bin "$bin" --out "$work/apart" --agents 24 \
+    --agents-per-process 8 --wait-s 3 --profile "$work/loopback.xml" -- "${instance[@]}" \
+    2>/dev/null; then
+    fail "hosts restricted to their loopback still ran a fleet together"
+  fi
+  grep -q "no coordinator published a setup" "$work"/apart/simhost.log ||
+    fail "the hosts kept apart failed otherwise: $(tail -n 1 "$work/apart/simhost.log")"
+  say "a loopback-only profile keeps the hosts apart"
+}
+
+wall() {
+  "$tb/testbed.sh" up "$name" 4 >/dev/null
+  local begin=$SECONDS
+  "$tb/fleet.sh" --testbed "$name" --bin "$bin" --out "$work/fleet" --agents 6 \
+    --agents-per-process 3 --lease-s "$lease" --clock wall --speed 5 -- \
+    --map "$src/data/maps/gap-64-64.map" --scen "$src/tests/data/gap-crossing.scenario" \
+    --algo corca || fail "the wall-clock fleet failed"
+  python3 - "$work/fleet/result.json" <<'PY' || fail "the wall-clock fleet's result"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["success"] and r["arrived"] == 6 and r["processes"] == 2, r
+assert r["collisions_agent"] == 0 and r["collisions_obstacle"] == 0, r
+assert r["corridor_conflicts"] == 0, r
+t = r["realtime"]
+assert t["contacts"] == 0 and t["min_separation"] > 0.6, t
+print(f"solved in {r['steps']} steps, closest centres {t['min_separation']:.3f} m")
+PY
+  grep -qx "agent-0-2@h2" "$work/fleet/placement.txt" &&
+    grep -qx "agent-3-5@h3" "$work/fleet/placement.txt" || fail "the agents are not on two hosts"
+  say "wall clock across 4 hosts: solved, 0 contacts ($((SECONDS - begin)) s)"
+}
+
+netfault() {
+  "$src/deploy/testbed/netfault.sh" check >"$work/check.txt" || fail "$(cat "$work/check.txt")"
+  say "kernel: $(tr '\n' ';' <"$work/check.txt")"
+  "$tb/testbed.sh" up "$name" 4 >/dev/null
+  local to
+  to=$("$tb/testbed.sh" addr "$name" 3)
+  # 9161: a user-data port of domain 7 (odd, in 9161-9399); 9160 a discovery one (even).
+  "$tb/testbed.sh" exec "$name" 3 python3 "$tb/udp_probe.py" echo 9161 60 &
+  "$tb/testbed.sh" exec "$name" 3 python3 "$tb/udp_probe.py" echo 9160 60 &
+  sleep 0.5
+  probe() { "$tb/testbed.sh" exec "$name" 2 python3 "$tb/udp_probe.py" ping "$to" "$1" "$2" 0.005; }
+  expect() { # LABEL JSON PYTHON-CONDITION
+    python3 -c "import json, sys; p = json.loads(sys.argv[1]); assert $3, p" "$2" ||
+      fail "$1: $2"
+    say "$1: $2"
+  }
+  expect "clean" "$(probe 9161 100)" 'p["loss"] == 0 and p["rtt_ms_p50"] < 20'
+  "$tb/netfault.sh" on "$name" --loss 20 --bin "$bin" >/dev/null
+  # 400 datagrams at 20% loss (one way: the replies go to the probe's own port): 80 lost
+  # expected, a standard deviation of 8; 48-112 is four of them either side.
+  expect "loss 20%" "$(probe 9161 400)" '0.12 <= p["loss"] <= 0.28'
+  expect "loss 20%, discovery port" "$(probe 9160 100)" 'p["loss"] == 0'
+  "$tb/netfault.sh" on "$name" --latency 50 --bin "$bin" >/dev/null
+  expect "latency 50 ms" "$(probe 9161 100)" \
+    'p["loss"] == 0 and 50 <= p["rtt_ms_p50"] < 80 and p["rtt_ms_p90"] >= 50'
+  "$tb/netfault.sh" off "$name"
+  expect "off" "$(probe 9161 100)" 'p["loss"] == 0 and p["rtt_ms_p50"] < 20'
+}
+
+case "$case" in
+lockstep | wall | netfault) "$case" ;;
+*) fail "unknown case '$case' (lockstep, wall, netfault)" ;;
+esac
+echo "testbed_test $case: 1 passed, 0 failed"

@@ -2,6 +2,7 @@
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <tinyxml2.h>  // Fast DDS's own XML parser, linked with it
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -92,9 +93,38 @@ Duration_t seconds(double s) {
   return Duration_t(whole, static_cast<std::uint32_t>((s - whole) * 1e9));
 }
 
+// The QoS of a profile file's default participant profile (is_default_profile="true"). Fast DDS
+// 2.9 loads the file but does not make that profile the factory's default QoS: a participant
+// created with the default kept the built-in transports (UDP on every interface and shared
+// memory, which crosses network namespaces) and discovery, whatever the file said. So the profile
+// is looked up by its name, which only the file knows.
+fdds::DomainParticipantQos profileQos(const std::string& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
+    throw std::runtime_error("cannot read Fast DDS profile '" + file + "': " + doc.ErrorStr());
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  const tinyxml2::XMLElement* profiles =
+      root && std::string(root->Name()) == "dds" ? root->FirstChildElement("profiles") : root;
+  std::string name;
+  if (profiles)
+    for (auto* p = profiles->FirstChildElement("participant"); p && name.empty();
+         p = p->NextSiblingElement("participant"))
+      if (p->BoolAttribute("is_default_profile") && p->Attribute("profile_name"))
+        name = p->Attribute("profile_name");
+  fdds::DomainParticipantQos qos;
+  if (name.empty() ||
+      fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(name, qos) !=
+          ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("Fast DDS profile '" + file +
+                             "' has no participant profile with is_default_profile=\"true\"");
+  return qos;
+}
+
 fdds::DomainParticipantQos participantQos(const BusOptions& options) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  fdds::DomainParticipantQos qos = options.transport == "profile"
+                                       ? profileQos(options.profileFile)
+                                       : factory->get_default_participant_qos();
   qos.name(options.name);
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
   discovery.leaseDuration = seconds(options.leaseSeconds);

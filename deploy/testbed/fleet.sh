@@ -68,6 +68,7 @@ stop_all() {
   for p in "${pids[@]}"; do [ "$p" = 0 ] || kill -TERM "$p" 2>/dev/null || true; done
 }
 trap stop_all EXIT
+trap 'exit 130' INT TERM
 
 start "${hosts[0]}" coordinator "$bin/corca-coordinator" --agents "$agents" "$@"
 start "${hosts[1]}" simhost "$bin/corca-simhost" --result "$out/result.json" \

@@ -37,7 +37,8 @@ down() {
       pids=$(ip netns pids "$ns" 2>/dev/null || true)
       [ -z "$pids" ] || kill -KILL $pids 2>/dev/null || true
     fi
-    ip netns delete "$ns"
+    # Another down of the same testbed (a cleanup beside this one) may have removed it first.
+    ip netns delete "$ns" 2>/dev/null || [ ! -e "/run/netns/$ns" ]
   done
 }
 

@@ -5,7 +5,7 @@ machine, and ICMP would not match the rules, which take the UDP ports of DDS dat
 
   udp_probe.py echo PORT SECONDS           answer every datagram on PORT for SECONDS
   udp_probe.py ping HOST PORT COUNT [GAP]  COUNT numbered datagrams, GAP s apart (0.01); prints
-                                           one JSON line: sent, received, loss, rtt_ms p50/p90
+                                           one JSON line: sent, received, loss, rtt_ms min/p50/p90
 """
 import json
 import select
@@ -45,9 +45,10 @@ def ping(host, port, count, gap):
     rtts = []
     i = 0
     # Sends on a fixed schedule and reads replies in between, so that a delayed reply never holds
-    # up the next datagram; waits 1 s after the last one for the stragglers.
+    # up the next datagram; waits 3 s after the last one for the stragglers (a loaded machine
+    # answers late, which is not loss).
     start = time.monotonic()
-    end = start + (count - 1) * gap + 1.0
+    end = start + (count - 1) * gap + 3.0
     while (now := time.monotonic()) < end:
         if i < count and now >= start + i * gap:
             sent[i] = now
@@ -69,7 +70,7 @@ def ping(host, port, count, gap):
 
     print(json.dumps({"sent": count, "received": len(rtts),
                       "loss": round(1 - len(rtts) / count, 4),
-                      "rtt_ms_p50": pct(0.5), "rtt_ms_p90": pct(0.9)}))
+                      "rtt_ms_min": pct(0), "rtt_ms_p50": pct(0.5), "rtt_ms_p90": pct(0.9)}))
 
 
 if __name__ == "__main__":

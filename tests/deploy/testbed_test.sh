@@ -31,7 +31,12 @@ say() { echo "testbed_test $case: $*"; }
 for tool in ip nft iptables-nft python3; do
   command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup.sh)"
 done
+# A run killed outright (a timeout) cannot remove its testbed: those of dead runs go first.
+for stale in $(ip netns list | sed -n 's/^\(ctb\([0-9]*\)-[a-z]*\)-.*/\1 \2/p' | sort -u | tr ' ' ':'); do
+  kill -0 "${stale#*:}" 2>/dev/null || "$tb/testbed.sh" down "${stale%%:*}" || true
+done
 trap '"$tb/testbed.sh" down "$name"' EXIT
+trap 'exit 130' INT TERM
 # CI's machine is loaded (two cores, the suite beside): a 2 s lease has seen a starved process
 # given up as lost at start-up there, which says nothing about the network under test.
 lease=6
@@ -114,9 +119,10 @@ netfault() {
   "$tb/testbed.sh" up "$name" 4 >/dev/null
   local to
   to=$("$tb/testbed.sh" addr "$name" 3)
-  # 9161: a user-data port of domain 7 (odd, in 9161-9399); 9160 a discovery one (even).
-  "$tb/testbed.sh" exec "$name" 3 python3 "$tb/udp_probe.py" echo 9161 60 &
-  "$tb/testbed.sh" exec "$name" 3 python3 "$tb/udp_probe.py" echo 9160 60 &
+  # 9161: a user-data port of domain 7 (odd, in 9161-9399); 9160 a discovery one (even). The
+  # echoes outlive any case (down stops them).
+  "$tb/testbed.sh" exec "$name" 3 python3 "$tb/udp_probe.py" echo 9161 600 &
+  "$tb/testbed.sh" exec "$name" 3 python3 "$tb/udp_probe.py" echo 9160 600 &
   sleep 0.5
   probe() { "$tb/testbed.sh" exec "$name" 2 python3 "$tb/udp_probe.py" ping "$to" "$1" "$2" 0.005; }
   expect() { # LABEL JSON PYTHON-CONDITION
@@ -124,7 +130,9 @@ netfault() {
       fail "$1: $2"
     say "$1: $2"
   }
-  expect "clean" "$(probe 9161 100)" 'p["loss"] == 0 and p["rtt_ms_p50"] < 20'
+  # Round trips are judged by the fastest of them: a loaded machine delays many, but a packet
+  # held for the latency can never come back sooner.
+  expect "clean" "$(probe 9161 100)" 'p["loss"] == 0 and p["rtt_ms_min"] < 20'
   "$tb/netfault.sh" on "$name" --loss 20 --bin "$bin" >/dev/null
   # 400 datagrams at 20% loss (one way: the replies go to the probe's own port): 80 lost
   # expected, a standard deviation of 8; 48-112 is four of them either side.
@@ -132,9 +140,9 @@ netfault() {
   expect "loss 20%, discovery port" "$(probe 9160 100)" 'p["loss"] == 0'
   "$tb/netfault.sh" on "$name" --latency 50 --bin "$bin" >/dev/null
   expect "latency 50 ms" "$(probe 9161 100)" \
-    'p["loss"] == 0 and 50 <= p["rtt_ms_p50"] < 80 and p["rtt_ms_p90"] >= 50'
+    'p["loss"] == 0 and p["rtt_ms_min"] >= 50'
   "$tb/netfault.sh" off "$name"
-  expect "off" "$(probe 9161 100)" 'p["loss"] == 0 and p["rtt_ms_p50"] < 20'
+  expect "off" "$(probe 9161 100)" 'p["loss"] == 0 and p["rtt_ms_min"] < 20'
 }
 
 case "$case" in

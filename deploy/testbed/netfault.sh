@@ -96,7 +96,14 @@ fi
 off() {
   local host=$1 pidfile=/run/corca-netfault/$1.pid
   if [ -f "$pidfile" ]; then
-    kill -TERM "$(cat "$pidfile")" 2>/dev/null || true
+    local pid
+    pid=$(cat "$pidfile")
+    kill -TERM "$pid" 2>/dev/null || true
+    # Gone before the next delayer binds the same queue.
+    for _ in $(seq 1 50); do
+      kill -0 "$pid" 2>/dev/null || break
+      sleep 0.1
+    done
     rm -f "$pidfile"
   fi
   ip netns exec "$host" nft delete table inet corca_netfault 2>/dev/null || true
@@ -118,6 +125,12 @@ peers=$(IFS=,; echo "${addresses[*]}")
 first=$((7400 + 250 * domain + 11))
 last=$((7400 + 250 * domain + 249))
 threshold=$(awk "BEGIN{printf \"%d\", $loss * 100 + 0.5}")
+delay=${bin:-$here/../../build/bin}/corca-netfault-delay
+delaying=no
+if awk "BEGIN{exit !($latency > 0 || $jitter > 0)}"; then
+  delaying=yes
+  [ -x "$delay" ] || die "$delay: not built (cmake --build build --target corca-netfault-delay)"
+fi
 mkdir -p /run/corca-netfault
 for host in "${faulted[@]}"; do
   off "$host"
@@ -133,17 +146,19 @@ table inet corca_netfault {
   }
 }
 NFT
-  if awk "BEGIN{exit !($latency > 0 || $jitter > 0)}"; then
-    delay=${bin:-$here/../../build/bin}/corca-netfault-delay
-    [ -x "$delay" ] || die "$delay: not built (cmake --build build --target corca-netfault-delay)"
+  if [ "$delaying" = yes ]; then
     ip netns exec "$host" "$delay" --queue 0 --latency-ms "$latency" --jitter-ms "$jitter" \
       --seed "$seed" >/dev/null 2>"/run/corca-netfault/$host.log" &
     echo $! >"/run/corca-netfault/$host.pid"
-    # The queue is bound before any packet is sent to it (bypass lets them through until then).
+    # The queue is bound before a rule sends packets to it; should the delayer stop, the rule's
+    # --queue-bypass lets them through rather than dropping them.
     for _ in $(seq 1 50); do
       grep -q holding "/run/corca-netfault/$host.log" && break
+      kill -0 "$(cat "/run/corca-netfault/$host.pid")" 2>/dev/null || break
       sleep 0.1
     done
+    grep -q holding "/run/corca-netfault/$host.log" ||
+      die "$host: corca-netfault-delay did not start: $(cat "/run/corca-netfault/$host.log")"
     ip netns exec "$host" iptables-nft -A INPUT -m mark --mark $mark -j NFQUEUE --queue-num 0 \
       --queue-bypass
   fi

@@ -42,8 +42,10 @@ set_tests_properties(deploy.consumer deploy.exec_start deploy.units deploy.packa
 # Hosts as network namespaces (issue 23 item 3, issue 22 item 2; deploy/testbed): each case makes
 # its own testbed, named after its process, so they run beside each other and beside the rest.
 #   deploy.testbed_lockstep  three hosts: the lock-step fleet's record and result are corca run's
-#   deploy.testbed_wall      four hosts: a wall-clock fleet across them, solved, 0 contacts
-#   deploy.testbed_netfault  the kernel's drop and delay (nftables, NFQUEUE) between two hosts
+#   deploy.testbed_wall      four hosts: a wall-clock fleet across them, solved, 0 contacts, also
+#                            under the kernel's faults
+#   deploy.testbed_netfault  the kernel's drop and delay (nftables, NFQUEUE) between two hosts,
+#                            measured by a probe, and a lock-step fleet through them unchanged
 foreach(case lockstep wall netfault)
   add_test(NAME deploy.testbed_${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/testbed_test.sh ${case}

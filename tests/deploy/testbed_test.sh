@@ -8,10 +8,12 @@
 #       and a profile that keeps each host to its loopback keeps the hosts apart (the profile is
 #       what carries the traffic, not a shared-memory path between namespaces)
 #   testbed_test.sh wall BIN SRC WORK      four hosts, agents on two: a wall-clock fleet whose
-#       corridor tokens cross hosts is solved, 0 contacts, 0 corridor conflicts
+#       corridor tokens cross hosts is solved, 0 contacts, 0 corridor conflicts, and again so
+#       under the kernel's faults between the agent hosts
 #   testbed_test.sh netfault BIN SRC WORK  the kernel's faults (netfault.sh) between two agent
 #       hosts: a UDP probe on a DDS data port loses about the drop rate and is delayed by the
-#       latency; a discovery port is untouched; off gives the clean network back
+#       latency; a discovery port is untouched; off gives the clean network back; and a
+#       lock-step fleet through loss and delay still gives corca run's record
 # Needs root, iproute2, nftables and iptables (scripts/setup.sh). Fails, never skips.
 set -euo pipefail
 case=$1 bin=$2 src=$3 work=$4
@@ -40,6 +42,19 @@ trap 'exit 130' INT TERM
 # CI's machine is loaded (two cores, the suite beside): a 2 s lease has seen a starved process
 # given up as lost at start-up there, which says nothing about the network under test.
 lease=6
+
+# The kernel's faults took packets of the fleet whose logs are in DIR: some dropped on each
+# faulted host, some held (netfault.sh's nft counters).
+acted() {
+  local host counts
+  for host in 2 3; do
+    counts=$(ip netns exec "$name-h$host" nft list table inet corca_netfault |
+      sed -n 's/.*counter packets \([0-9]*\) .*/\1/p' | tr '\n' ' ')
+    read -r dropped passed <<<"$counts"
+    ((dropped > 0 && passed > 0)) || fail "h$host: the faults took no packets of the fleet ($counts)"
+    echo "$name-h$host: $dropped dropped, $passed passed on" >>"$1/faults.txt"
+  done
+}
 
 # The keys of a result that measure the machine, not the run.
 same_outcome() {
@@ -111,6 +126,30 @@ PY
   grep -qx "agent-0-2@h2" "$work/fleet/placement.txt" &&
     grep -qx "agent-3-5@h3" "$work/fleet/placement.txt" || fail "the agents are not on two hosts"
   say "wall clock across 4 hosts: solved, 0 contacts ($((SECONDS - begin)) s)"
+
+  # The same fleet with the kernel's faults between the agent hosts: 100 ms +- 30 ms, 10% loss.
+  "$tb/netfault.sh" on "$name" --loss 10 --latency 100 --jitter 30 --bin "$bin" >/dev/null
+  begin=$SECONDS
+  "$tb/fleet.sh" --testbed "$name" --bin "$bin" --out "$work/faults" --agents 6 \
+    --agents-per-process 3 --lease-s "$lease" --clock wall --speed 5 -- \
+    --map "$src/data/maps/gap-64-64.map" --scen "$src/tests/data/gap-crossing.scenario" \
+    --algo corca || fail "the wall-clock fleet under kernel faults failed"
+  acted "$work/faults"
+  python3 - "$work/faults/result.json" <<'PY' || fail "the wall-clock fleet's result under faults"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["success"] and r["arrived"] == 6, r
+assert r["collisions_agent"] == 0 and r["collisions_obstacle"] == 0, r
+assert r["corridor_conflicts"] == 0, r
+t = r["realtime"]
+assert t["contacts"] == 0, t
+# Only bundles between processes age, and here those cross hosts: held 70-130 ms of real time,
+# 350-650 ms of the run's at 5x, whatever the load adds.
+assert t["state_age_p50_ms"] >= 350, t
+print(f"solved in {r['steps']} steps, neighbour states {t['state_age_p50_ms']:.0f} ms old (p50)")
+PY
+  say "the same under 100 ms +- 30 ms and 10% loss in the kernel: solved, 0 contacts" \
+    "($((SECONDS - begin)) s)"
 }
 
 netfault() {
@@ -143,6 +182,24 @@ netfault() {
     'p["loss"] == 0 and p["rtt_ms_min"] >= 50'
   "$tb/netfault.sh" off "$name"
   expect "off" "$(probe 9161 100)" 'p["loss"] == 0 and p["rtt_ms_min"] < 20'
+
+  # A lock-step fleet, agents on hosts 2 and 3, through 10% loss and 5 ms: reliable topics turn
+  # loss into delay and lock-step waits for it, so the run is corca run's, byte for byte.
+  local instance=(--map "$src/data/maps/random-64-64-10.map"
+    --scen "$src/data/scens/random-64-64-10-random-1.scen" --algo corca)
+  "$bin/corca" run "${instance[@]}" --agents 12 --record "$work/run.rec" --json >"$work/run.json" ||
+    fail "corca run failed"
+  "$tb/netfault.sh" on "$name" --loss 10 --latency 5 --bin "$bin" >/dev/null
+  local begin=$SECONDS
+  "$tb/fleet.sh" --testbed "$name" --bin "$bin" --out "$work/fleet" --agents 12 \
+    --agents-per-process 3 --lease-s "$lease" -- "${instance[@]}" ||
+    fail "the lock-step fleet under kernel faults failed"
+  acted "$work/fleet"
+  cmp "$work/run.rec" "$work/fleet/run.rec" || fail "under kernel faults the record differs"
+  same_outcome "$work/fleet/result.json" "$work/run.json" >/dev/null ||
+    fail "under kernel faults the result differs"
+  say "lock-step under 10% loss and 5 ms in the kernel: corca run's record" \
+    "($((SECONDS - begin)) s; $(tr '\n' ';' <"$work/fleet/faults.txt"))"
 }
 
 case "$case" in

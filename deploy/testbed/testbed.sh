@@ -39,6 +39,7 @@ down() {
     fi
     # Another down of the same testbed (a cleanup beside this one) may have removed it first.
     ip netns delete "$ns" 2>/dev/null || [ ! -e "/run/netns/$ns" ]
+    rm -f "/run/corca-netfault/$ns.pid" "/run/corca-netfault/$ns.log" # netfault.sh's delayer
   done
 }
 

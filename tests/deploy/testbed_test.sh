@@ -127,8 +127,9 @@ PY
     grep -qx "agent-3-5@h3" "$work/fleet/placement.txt" || fail "the agents are not on two hosts"
   say "wall clock across 4 hosts: solved, 0 contacts ($((SECONDS - begin)) s)"
 
-  # The same fleet with the kernel's faults between the agent hosts: 100 ms +- 30 ms, 10% loss.
-  "$tb/netfault.sh" on "$name" --loss 10 --latency 100 --jitter 30 --bin "$bin" >/dev/null
+  # The same fleet with the kernel's faults between the agent hosts: 10% loss, and 20 ms +- 6 ms
+  # of real time, which at 5x is 100 ms +- 30 ms of the run's (issue 22's wall-clock target).
+  "$tb/netfault.sh" on "$name" --loss 10 --latency 20 --jitter 6 --bin "$bin" >/dev/null
   begin=$SECONDS
   "$tb/fleet.sh" --testbed "$name" --bin "$bin" --out "$work/faults" --agents 6 \
     --agents-per-process 3 --lease-s "$lease" --clock wall --speed 5 -- \
@@ -143,12 +144,14 @@ assert r["collisions_agent"] == 0 and r["collisions_obstacle"] == 0, r
 assert r["corridor_conflicts"] == 0, r
 t = r["realtime"]
 assert t["contacts"] == 0, t
-# Only bundles between processes age, and here those cross hosts: held 70-130 ms of real time,
-# 350-650 ms of the run's at 5x, whatever the load adds.
-assert t["state_age_p50_ms"] >= 350, t
+# Only bundles between processes age, and here those cross hosts: a cycle (100 ms) plus the
+# 70-130 ms of the run's that the kernel held them, whatever the load adds.
+assert t["state_age_p50_ms"] >= 150, t
 print(f"solved in {r['steps']} steps, neighbour states {t['state_age_p50_ms']:.0f} ms old (p50)")
 PY
-  say "the same under 100 ms +- 30 ms and 10% loss in the kernel: solved, 0 contacts" \
+  say "the same under 10% loss and 20 ms +- 6 ms in the kernel (100 ms +- 30 ms at 5x):" \
+    "solved, 0 contacts, states $(python3 -c 'import json, sys
+print(json.load(open(sys.argv[1]))["realtime"]["state_age_p50_ms"])' "$work/faults/result.json") ms old" \
     "($((SECONDS - begin)) s)"
 }
 

@@ -144,14 +144,15 @@ assert r["collisions_agent"] == 0 and r["collisions_obstacle"] == 0, r
 assert r["corridor_conflicts"] == 0, r
 t = r["realtime"]
 assert t["contacts"] == 0, t
-# Only bundles between processes age, and here those cross hosts: a cycle (100 ms) plus the
-# 70-130 ms of the run's that the kernel held them, whatever the load adds.
-assert t["state_age_p50_ms"] >= 150, t
-print(f"solved in {r['steps']} steps, neighbour states {t['state_age_p50_ms']:.0f} ms old (p50)")
+# The bundles between processes, which here cross hosts, are a cycle (100 ms) plus the 70-130 ms
+# of the run's that the kernel held them old, whatever the load adds; without faults the oldest
+# state a decision used was one cycle old (p99 101 ms).
+assert t["state_age_p99_ms"] >= 150, t
+print(f"solved in {r['steps']} steps, neighbour states {t['state_age_p99_ms']:.0f} ms old (p99)")
 PY
   say "the same under 10% loss and 20 ms +- 6 ms in the kernel (100 ms +- 30 ms at 5x):" \
     "solved, 0 contacts, states $(python3 -c 'import json, sys
-print(json.load(open(sys.argv[1]))["realtime"]["state_age_p50_ms"])' "$work/faults/result.json") ms old" \
+print(json.load(open(sys.argv[1]))["realtime"]["state_age_p99_ms"])' "$work/faults/result.json") ms old (p99)" \
     "($((SECONDS - begin)) s)"
 }
 

@@ -66,7 +66,8 @@ class AgentProcess {
     block_->setSolveObserver(&solveTimer_);
     book_.emplace(fleet_.world->params, fleet_.plan);
     bus_.emplace(busFor(*fleet_.world));
-    bus_->setFaults(options_.faults, fleet_.world->params.dt, fleet_.world->params.maxSpeed);
+    bus_->setFaults(options_.faults, fleet_.world->params.dt,
+                    fastestSpeed(fleet_.plan.bodies, fleet_.world->params));
 
     idl::Ready ready;
     ready.first_agent(options_.first);

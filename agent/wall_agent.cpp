@@ -22,6 +22,7 @@
 #include "common/engine/audience.h"
 #include "common/kinematics/trackable_velocities.h"
 #include "common/kinematics/velocity_tracker.h"
+#include "common/map/input_error.h"
 #include "common/membership/wall_membership.h"
 #include "common/realtime/cycle_schedule.h"
 #include "common/realtime/neighbour_memory.h"
@@ -89,7 +90,9 @@ class WallAgent {
         TokenProtocol::kHandshake)
       block_->useHandshakes(fleet_.plan);
     book_.emplace(params, fleet_.plan);
-    memory_.emplace(AgingRule{params.dt, params.maxSpeed, options_.clockSkew});
+    // Robots of different speeds (the plan's bodies): aged states grow at the fleet's fastest.
+    fastest_ = fastestSpeed(fleet_.plan.bodies, params);
+    memory_.emplace(AgingRule{params.dt, fastest_, options_.clockSkew});
     for (const AgentTask& t : fleet_.tasks) known_.push_back(t.start);
     commands_.assign(block_->size(), Vec2::Zero());
     poseTime_.assign(block_->size(), 0.0);
@@ -102,9 +105,22 @@ class WallAgent {
     tracker_.delay = options_.actuationDelay;
     if (auto bad = checkTrackerConfig(tracker_))
       throw std::runtime_error(name() + ": the base: " + *bad);
-    const robot::PoseFilterParams hygiene{params.maxSpeed, kPoseSlack,
-                                          options_.poseTimeout / options_.speed, 10};
+    // Each robot's base is held to its own speed; a differential one's radius, margin and eps
+    // must leave one-cell passages open (issue 21 item 3).
     for (std::int32_t id = options_.first; id < options_.first + options_.count; ++id) {
+      const AgentBody body = bodyAt(fleet_.plan.bodies, static_cast<std::size_t>(id), params);
+      trackers_.push_back(tracker_);
+      trackers_.back().limits.maxSpeed = body.maxSpeed;
+      const double eps = tracker_.kind == BaseKind::kDifferential ? tracker_.trackingError : 0.0;
+      if (auto bad = checkBody(body, params, eps))
+        throw InputError(
+            fleet_.scenName, 0,
+            "agent " + std::to_string(id) + ": " + *bad + " (--base " + options_.base + ")");
+    }
+    for (std::int32_t id = options_.first; id < options_.first + options_.count; ++id) {
+      const robot::PoseFilterParams hygiene{
+          trackers_[static_cast<std::size_t>(id - options_.first)].limits.maxSpeed, kPoseSlack,
+          options_.poseTimeout / options_.speed, 10};
       dds::RobotInterfaceOptions link = dds::interfaceOf(options_.robot, id);
       link.odom_to_map = odomOrigin(fleet_.tasks[static_cast<std::size_t>(id)].start);
       spdlog::info("{}: agent {}: {}", name(), id, dds::describeInterface(link));
@@ -251,8 +267,8 @@ class WallAgent {
     bus.advance();
     if (tracker_.kind == BaseKind::kDifferential) {
       for (std::size_t i = 0; i < block_->size(); ++i)
-        block_->limitVelocities(i,
-                                trackableSet(tracker_, headings_[i], baseCommands_[i]).halfPlanes);
+        block_->limitVelocities(
+            i, trackableSet(trackers_[i], headings_[i], baseCommands_[i]).halfPlanes);
     }
     block_->decide(k, bus);
 
@@ -271,7 +287,7 @@ class WallAgent {
       const bool parkedDiff =
           tracker_.kind == BaseKind::kDifferential && decisions[i].mode == AgentMode::kParked;
       const Vec2 u = parkedDiff ? Vec2::Zero() : decisions[i].velocity;
-      baseCommands_[i] = trackVelocity(tracker_, u, headings_[i], baseCommands_[i]);
+      baseCommands_[i] = trackVelocity(trackers_[i], u, headings_[i], baseCommands_[i]);
       commands_[i] = tracker_.kind == BaseKind::kDifferential
                          ? u
                          : worldVelocity(baseCommands_[i], headings_[i]);
@@ -381,13 +397,13 @@ class WallAgent {
     // Where everyone may be: hosted agents exactly, the others as the memory has them.
     std::vector<double> slack(known_.size(), 0.0);
     const double now = static_cast<double>(k) * params.dt;
-    for (std::size_t j = 0; j < known_.size(); ++j) slack[j] = params.maxSpeed * now;
+    for (std::size_t j = 0; j < known_.size(); ++j) slack[j] = fastest_ * now;
     for (const AgentState& s : view) {
       const auto j = static_cast<std::size_t>(s.id);
       known_[j] = s.position;
       slack[j] = s.uncertainty;
     }
-    for (double& s : slack) s += 2.0 * params.maxSpeed * params.dt;
+    for (double& s : slack) s += 2.0 * fastest_ * params.dt;
     AgentSet audience(known_.size());
     const auto& decisions = block_->lastDecisions();
     for (std::size_t i = 0; i < block_->size(); ++i) {
@@ -458,6 +474,10 @@ class WallAgent {
   std::vector<double> headings_;           // per hosted agent, from its newest pose
   std::vector<BaseCommand> baseCommands_;  // per hosted agent, in its base's frame
   TrackerConfig tracker_;
+
+  std::vector<TrackerConfig> trackers_;  // per hosted agent: tracker_ at its body's speed
+  double fastest_ = 0.0;                 // the fleet's fastest maximum speed
+
   double startSystem_ = 0.0;  // cycle 0 on the system clock (s since the epoch)
   std::map<std::int32_t, std::map<std::int64_t, CorridorToken>> tokens_;  // by sender, cycle
   std::vector<HandshakeToken> handshakesHeard_;  // since the last cycle, any order

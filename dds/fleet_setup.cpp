@@ -54,6 +54,9 @@ Fleet decodeSetup(const idl::FleetSetup& setup, const std::string& source) {
     AgentTask t;
     t.start = Vec2(a.start_x(), a.start_y());
     t.goal = Vec2(a.goal_x(), a.goal_y());
+    // The plan's bodies are every process's (fromPlanFile checks them).
+    if (a.has_radius()) t.radius = a.radius();
+    if (a.has_max_speed()) t.maxSpeed = a.max_speed();
     f.tasks.push_back(t);
   }
   f.plan = io::fromPlanFile(f.planFile, source, grid, f.tasks, f.mapName);

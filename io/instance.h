@@ -24,6 +24,11 @@ struct Instance {
 Instance loadInstance(const std::string& mapPath, const std::string& scenPath, int agents,
                       const Params& params);
 
+// The scenario's own bodies (corca's format: per-agent radius and max_speed): throws InputError
+// naming the scenario file, the agent's line and the agent for one checkBody refuses
+// (common/plan/agent_body.h). loadInstance calls it.
+void checkBodies(const Scenario& scenario, const Params& params);
+
 // A `corca plan` file, read once.
 struct SavedPlan {
   std::string path;

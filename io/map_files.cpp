@@ -77,6 +77,8 @@ Scenario parseScenarioText(const std::string& text, const std::string& path) {
     // Here sourceLine is the 1-based agent number, not a line of the file: messages then read
     // "file:N" for the N-th `agent` block, whatever its layout.
     task.sourceLine = i + 1;
+    if (a.has_radius()) task.radius = a.radius();
+    if (a.has_max_speed()) task.maxSpeed = a.max_speed();
     scenario.agents.push_back(task);
   }
   return scenario;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/map/input_error.h"
@@ -69,6 +70,11 @@ proto::PlanFile toPlanFile(const FleetPlan& plan, const Params& params, const Gr
     out->set_start_y(tasks[i].start.y());
     out->set_goal_x(tasks[i].goal.x());
     out->set_goal_y(tasks[i].goal.y());
+    // A body other than the parameters' is written out; the plan is what every process reads.
+    if (i < plan.bodies.size()) {
+      if (plan.bodies[i].radius != params.radius) out->set_radius(plan.bodies[i].radius);
+      if (plan.bodies[i].maxSpeed != params.maxSpeed) out->set_max_speed(plan.bodies[i].maxSpeed);
+    }
   }
   for (std::size_t c = 0; c < plan.dependencyGroups.size(); ++c) {
     const auto& members = plan.dependencyGroups[c];
@@ -131,6 +137,8 @@ FleetPlan fromPlanFile(const proto::PlanFile& file, const std::string& path, con
                      "plan has " + std::to_string(file.agents_size()) + " agents, the run has " +
                          std::to_string(tasks.size()));
   }
+  // The bodies' defaults and rules are the plan's own parameters.
+  const Params planned = applyConfig(file.config(), Params{}, path);
   const CorridorMap corridors(grid);
   const int corridorCount = static_cast<int>(corridors.corridors().size());
   const double extentX = grid.width() * grid.cellSize();
@@ -156,6 +164,18 @@ FleetPlan fromPlanFile(const proto::PlanFile& file, const std::string& path, con
     const auto bad = [&](const std::string& what) {
       return InputError(path, 0, "agent " + std::to_string(i) + ": " + what);
     };
+    const AgentBody body{r.has_radius() ? r.radius() : planned.radius,
+                         r.has_max_speed() ? r.max_speed() : planned.maxSpeed};
+    if (auto problem = checkBody(body, planned)) throw bad(*problem);
+    const AgentBody asked = bodyOf(task, planned);
+    if (asked.radius != body.radius || asked.maxSpeed != body.maxSpeed) {
+      std::ostringstream why;
+      why << "the plan's radius " << body.radius << " and max_speed " << body.maxSpeed
+          << " differ from the scenario's " << asked.radius << " and " << asked.maxSpeed
+          << " (the plan is authoritative: plan the scenario again)";
+      throw bad(why.str());
+    }
+    plan.bodies.push_back(body);
     AgentPlan a;
     for (int k = 0; k + 1 < r.waypoints_size(); k += 2) {
       const double x = r.waypoints(k);

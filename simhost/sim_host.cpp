@@ -61,6 +61,8 @@ class SimHost {
     std::vector<Vec2> goals;
     for (const AgentTask& t : fleet_.tasks) goals.push_back(t.goal);
     monitor_.emplace(fleet_.world->grid, params, goals);
+    // Robots of different sizes: contacts at the sum of their true radii (the plan's bodies).
+    if (!uniformBodies(fleet_.plan.bodies, params)) monitor_->useRadii(radiiOf(fleet_.plan.bodies));
     book_.emplace(params, fleet_.plan);
     // Where everyone is before the first bundle: a process lost before it sent one stands here.
     states_.assign(agents_, AgentState{});

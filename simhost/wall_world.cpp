@@ -85,10 +85,15 @@ class WallWorld {
     std::vector<Vec2> goals;
     for (const AgentTask& t : fleet_.tasks) goals.push_back(t.goal);
     monitor_.emplace(fleet_.world->grid, params, goals);
+    // Robots of different sizes and speeds: contacts at the sum of their true radii, and each
+    // base held to its own speed limit (the plan's bodies).
+    uniform_ = uniformBodies(fleet_.plan.bodies, params);
+    if (!uniform_) monitor_->useRadii(radiiOf(fleet_.plan.bodies));
     BaseLimits limits;
     limits.maxSpeed = params.maxSpeed;
     limits.maxAccel = options_.maxAcceleration;
     for (std::size_t i = 0; i < agents_; ++i) {
+      limits.maxSpeed = bodyAt(fleet_.plan.bodies, i, params).maxSpeed;
       bodies_.push_back(Body{BaseBody(*parseBaseKind(options_.base), limits,
                                       options_.actuationDelay, Pose2{fleet_.tasks[i].start, 0.0}),
                              0.0, false});
@@ -314,8 +319,12 @@ class WallWorld {
       }
       b.base.advanceTo(t, h);
     }
-    const double diameter = 2.0 * fleet_.world->params.radius;
-    const double near = diameter + 2.0 * fleet_.world->params.maxSpeed * h + 1.0;
+    const Params& params = fleet_.world->params;
+    const std::span<const AgentBody> sizes = fleet_.plan.bodies;
+    const double diameter = 2.0 * params.radius;
+    double largest = params.radius;
+    for (const AgentBody& b : sizes) largest = std::max(largest, b.radius);
+    const double near = 2.0 * largest + 2.0 * fastestSpeed(sizes, params) * h + 1.0;
     std::vector<std::uint64_t> touching;
     for (std::size_t i = 0; i < agents_; ++i) {
       const Vec2 a1 = positionOf(i);
@@ -324,7 +333,10 @@ class WallWorld {
         if (std::abs(a1.x() - b1.x()) > near || std::abs(a1.y() - b1.y()) > near) continue;
         const Approach a = closestApproach(previous_[i], a1, previous_[j], b1, h);
         minSeparation_ = std::min(minSeparation_, a.distance);
-        if (a.distance < diameter) touching.push_back((std::uint64_t{i} << 32) | j);
+        // Two robots touch at the sum of their true radii.
+        const double reach =
+            uniform_ ? diameter : bodyAt(sizes, i, params).radius + bodyAt(sizes, j, params).radius;
+        if (a.distance < reach) touching.push_back((std::uint64_t{i} << 32) | j);
       }
     }
     // A contact episode begins when a pair touches that did not at the previous step.
@@ -508,6 +520,7 @@ class WallWorld {
   double startupSeconds_ = 0.0;
   double capSeconds_ = 0.0;
   double minSeparation_ = 1e9;
+  bool uniform_ = true;    // every robot the parameters' size (the plan's bodies)
   double worldLag_ = 0.0;  // run s its integration fell behind its clock, at most
   std::int64_t badCommands_ = 0;
 };

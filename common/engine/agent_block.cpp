@@ -13,11 +13,20 @@ AgentBlock::AgentBlock(std::shared_ptr<const StaticWorld> world,
     throw std::invalid_argument("agent block outside the fleet");
   }
   const Behaviour behaviour = behaviourOf(world_->params.algorithm);
+  // Robots of different sizes and speeds (issue 21 item 3) share the plan's bodies; a fleet of
+  // one kind decides exactly as without them.
+  std::shared_ptr<const std::vector<AgentBody>> bodies;
+  if (!uniformBodies(plan.bodies, world_->params)) {
+    if (plan.bodies.size() != tasks.size())
+      throw std::invalid_argument("agent block: the plan's bodies are not the fleet's");
+    bodies = std::make_shared<const std::vector<AgentBody>>(plan.bodies);
+  }
   agents_.reserve(static_cast<std::size_t>(count));
   for (std::int32_t id = first; id < first + count; ++id) {
     const auto i = static_cast<std::size_t>(id);
     agents_.emplace_back(id, tasks[i].goal, plan.agents[i], behaviour,
                          world_->params.mapfStallWindow);
+    agents_.back().useBodies(bodies);
     positions_.push_back(tasks[i].start);
     velocities_.push_back(Vec2::Zero());
     Decision initial;

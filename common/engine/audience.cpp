@@ -62,7 +62,7 @@ bool AgentSet::empty() const {
 }
 
 AddressBook::AddressBook(const Params& params, const FleetPlan& plan)
-    : reach_(params.observationRange + params.maxSpeed * params.dt + kSlack) {
+    : reach_(params.observationRange + fastestSpeed(plan.bodies, params) * params.dt + kSlack) {
   const bool tokens = behaviourOf(params.algorithm).dependencies;
   for (std::size_t i = 0; tokens && i < plan.agents.size(); ++i) {
     for (const Traversal& t : plan.agents[i].traversals) {

@@ -52,12 +52,29 @@ RunMonitor::RunMonitor(const Grid& grid, const Params& params, std::vector<Vec2>
       arrivalStep_(goals_.size()),
       atGoal_(goals_.size(), false) {}
 
+void RunMonitor::useRadii(std::vector<double> radii) {
+  radii_ = std::move(radii);
+  largestRadius_ = 0.0;
+  for (const double r : radii_) largestRadius_ = std::max(largestRadius_, r);
+}
+
 void RunMonitor::countAgentContacts(const std::vector<Vec2>& positions) {
   contacts_.rebuild(positions);
   scratchKeys_.clear();
   const double reach = 2.0 * params_.radius - kContactSlack;
   for (int i = 0; i < static_cast<int>(positions.size()); ++i) {
-    contacts_.query(positions[static_cast<std::size_t>(i)], reach, i, scratchNear_);
+    const auto self = static_cast<std::size_t>(i);
+    if (radii_.empty()) {
+      contacts_.query(positions[self], reach, i, scratchNear_);
+    } else {
+      // Everyone within reach of the largest body, then each pair at the sum of its radii.
+      contacts_.query(positions[self], radii_[self] + largestRadius_ - kContactSlack, i,
+                      scratchNear_);
+      std::erase_if(scratchNear_, [&](int j) {
+        const double apart = radii_[self] + radii_[static_cast<std::size_t>(j)] - kContactSlack;
+        return !(absSq(positions[static_cast<std::size_t>(j)] - positions[self]) < apart * apart);
+      });
+    }
     for (int j : scratchNear_)
       if (j > i)
         scratchKeys_.push_back(
@@ -70,9 +87,9 @@ void RunMonitor::countAgentContacts(const std::vector<Vec2>& positions) {
 
 void RunMonitor::countObstacleContacts(const std::vector<Vec2>& positions) {
   scratchKeys_.clear();
-  const double r = params_.radius - kContactSlack;
-  const double rSq = r * r;
   for (std::size_t i = 0; i < positions.size(); ++i) {
+    const double r = (radii_.empty() ? params_.radius : radii_[i]) - kContactSlack;
+    const double rSq = r * r;
     const Vec2& p = positions[i];
     const Cell lo = grid_.cellAt(p - Vec2(r, r));
     const Cell hi = grid_.cellAt(p + Vec2(r, r));

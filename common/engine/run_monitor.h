@@ -32,6 +32,10 @@ const char* stopReasonName(StopReason r);
 class RunMonitor {
  public:
   RunMonitor(const Grid& grid, const Params& params, std::vector<Vec2> goals);
+  // Robots of different sizes (issue 21 item 3): each agent's true radius, by id. Two agents touch
+  // closer than the sum of theirs, an agent and a wall closer than its own. Empty (the default):
+  // every agent has params.radius. Before the first observe().
+  void useRadii(std::vector<double> radii);
 
   // Positions and velocities after step `step` (1-based: the state after `step` moves).
   void observe(std::int64_t step, const std::vector<Vec2>& positions,
@@ -66,6 +70,8 @@ class RunMonitor {
   const Grid& grid_;
   Params params_;
   std::vector<Vec2> goals_;
+  std::vector<double> radii_;  // per agent; empty: params_.radius for all
+  double largestRadius_ = 0.0;
   NeighbourGrid contacts_;
   std::vector<std::optional<std::int64_t>> arrivalStep_;
   std::vector<bool> atGoal_;

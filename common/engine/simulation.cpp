@@ -17,7 +17,9 @@ Simulation::Simulation(std::shared_ptr<const StaticWorld> world,
     : world_(std::move(world)),
       fleet_(world_, tasks, plan, 0, static_cast<std::int32_t>(tasks.size())),
       bus_(busFor(*world_)),
-      monitor_(world_->grid, world_->params, goalsOf(tasks)) {
+      monitor_(world_->grid, world_->params, goalsOf(tasks)),
+      fastest_(fastestSpeed(plan.bodies, world_->params)) {
+  if (!uniformBodies(plan.bodies, world_->params)) monitor_.useRadii(radiiOf(plan.bodies));
   fleet_.publishTo(bus_, 0);
 }
 

@@ -25,7 +25,7 @@ class Simulation {
   // Agent-to-agent messages suffer `spec` from the first step on (faulty_delivery.h); no faults
   // leave the run as it is. Before the first step().
   void setFaults(const faults::FaultSpec& spec) {
-    bus_.setFaults(spec, world_->params.dt, world_->params.maxSpeed);
+    bus_.setFaults(spec, world_->params.dt, fastest_);
   }
   void step();
   bool finished() const { return monitor_.finished(); }
@@ -46,6 +46,7 @@ class Simulation {
   AgentBlock fleet_;
   LocalBus bus_;
   RunMonitor monitor_;
+  double fastest_;  // the fleet's fastest maximum speed: how far a state may age
   std::int64_t step_ = 0;
 };
 

@@ -80,7 +80,11 @@ void checkPoint(const Grid& grid, const Scenario& scenario, std::size_t i, const
 // Buckets of side 2*radius: any pair closer than 2*radius lies in the same or adjacent buckets,
 // so each point only meets a handful of candidates and 1000 agents stay cheap.
 void checkSeparation(const Scenario& scenario, double radius, bool starts) {
-  const double minDist = 2.0 * radius;
+  // An agent's own radius where the scenario gives one (corca's format): pairs keep the sum of
+  // theirs apart, and buckets as wide as the largest pair's sum keep every close pair adjacent.
+  double largest = radius;
+  for (const AgentTask& a : scenario.agents) largest = std::max(largest, a.radius.value_or(radius));
+  const double minDist = 2.0 * largest;
   // Buckets larger than 2*radius stay correct (only more candidates); the floor keeps bucket
   // indices in range for a tiny or zero radius.
   const double side = std::max(minDist, 1e-3);
@@ -102,7 +106,9 @@ void checkSeparation(const Scenario& scenario, double radius, bool starts) {
         for (std::size_t j : it->second) {
           const Vec2& q = starts ? scenario.agents[j].start : scenario.agents[j].goal;
           // Identical points are duplicates even for radius 0: two agents cannot share a spot.
-          if ((p - q).squaredNorm() < minDist * minDist || p == q) clash = std::min(clash, j);
+          const double apart = scenario.agents[i].radius.value_or(radius) +
+                               scenario.agents[j].radius.value_or(radius);
+          if ((p - q).squaredNorm() < apart * apart || p == q) clash = std::min(clash, j);
         }
       }
     }
@@ -110,9 +116,14 @@ void checkSeparation(const Scenario& scenario, double radius, bool starts) {
     if (clash != kNone) {
       const Vec2& q = starts ? scenario.agents[clash].start : scenario.agents[clash].goal;
       std::ostringstream msg;
+      const std::optional<double> own = scenario.agents[i].radius;
+      const std::optional<double> other = scenario.agents[clash].radius;
       msg << agentName(clash) << " (line " << scenario.agents[clash].sourceLine << ") and "
-          << agentName(i) << " have " << what << " " << (p - q).norm()
-          << " apart, closer than 2*radius = " << minDist;
+          << agentName(i) << " have " << what << " " << (p - q).norm() << " apart, closer than ";
+      if (!own && !other)
+        msg << "2*radius = " << minDist;
+      else
+        msg << "the sum of their radii = " << own.value_or(radius) + other.value_or(radius);
       throw InputError(scenario.source, scenario.agents[i].sourceLine, msg.str());
     }
     buckets[key(bx, by)].push_back(i);
@@ -183,8 +194,9 @@ void validateInstance(const Grid& grid, const Scenario& scenario, double radius,
   }
 
   for (std::size_t i = 0; i < scenario.agents.size(); ++i) {
-    checkPoint(grid, scenario, i, scenario.agents[i].start, "start", radius);
-    checkPoint(grid, scenario, i, scenario.agents[i].goal, "goal", radius);
+    const double own = scenario.agents[i].radius.value_or(radius);
+    checkPoint(grid, scenario, i, scenario.agents[i].start, "start", own);
+    checkPoint(grid, scenario, i, scenario.agents[i].goal, "goal", own);
   }
   checkSeparation(scenario, radius, true);
   checkSeparation(scenario, radius, false);

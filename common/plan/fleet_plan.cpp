@@ -16,8 +16,9 @@ FleetPlan planThetaStar(const StaticWorld& world, const std::vector<AgentTask>& 
   FleetPlan plan;
   plan.agents.reserve(tasks.size());
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    auto path =
-        thetaStarPath(world.grid, tasks[i].start, tasks[i].goal, world.params.velocityRadius());
+    // Each agent's path keeps its own radius plus the margin clear of walls.
+    const double clearance = bodyOf(tasks[i], world.params).radius + world.params.safetyMargin;
+    auto path = thetaStarPath(world.grid, tasks[i].start, tasks[i].goal, clearance);
     if (!path)
       throw InputError("plan", 0,
                        "agent " + std::to_string(i) + ": no path from its start to its goal");
@@ -40,12 +41,13 @@ std::vector<Vec2> waypointsAlong(const StaticWorld& world, const std::vector<Cel
   cuts.push_back(path.size() - 1);
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-  std::vector<Vec2> waypoints =
-      stringPull(world.grid, {path.begin(), path.begin() + 1}, world.params.velocityRadius());
+  // Pulled with the agent's own radius plus the margin.
+  const double clearance = bodyOf(task, world.params).radius + world.params.safetyMargin;
+  std::vector<Vec2> waypoints = stringPull(world.grid, {path.begin(), path.begin() + 1}, clearance);
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     const std::vector<Cell> piece(path.begin() + static_cast<std::ptrdiff_t>(cuts[k]),
                                   path.begin() + static_cast<std::ptrdiff_t>(cuts[k + 1]) + 1);
-    const std::vector<Vec2> pulled = stringPull(world.grid, piece, world.params.velocityRadius());
+    const std::vector<Vec2> pulled = stringPull(world.grid, piece, clearance);
     // Each piece starts where the previous one ended.
     waypoints.insert(waypoints.end(), pulled.begin() + 1, pulled.end());
   }
@@ -107,7 +109,11 @@ void followedPaths(const CorridorMap& corridors, std::vector<std::vector<Cell>>&
 FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tasks,
                      const GuidanceOptions& options) {
   const Behaviour behaviour = behaviourOf(world.params.algorithm);
-  if (!behaviour.guidance) return planThetaStar(world, tasks);
+  if (!behaviour.guidance) {
+    FleetPlan plan = planThetaStar(world, tasks);
+    plan.bodies = bodiesOf(tasks, world.params);
+    return plan;
+  }
 
   std::vector<Cell> starts;
   std::vector<Cell> goals;
@@ -119,6 +125,7 @@ FleetPlan preprocess(const StaticWorld& world, const std::vector<AgentTask>& tas
   shaped.shapeRadius = world.params.velocityRadius();
   GuidanceResult guidance = planGuidance(world.grid, starts, goals, shaped);
   FleetPlan plan;
+  plan.bodies = bodiesOf(tasks, world.params);
   plan.guidance = GuidanceSummary{true, guidance.solved, guidance.failure, guidance.sumOfCosts,
                                   guidance.sumOfShortest};
   for (std::size_t i = 0; i < tasks.size(); ++i) {

@@ -10,6 +10,7 @@
 #include "common/corridors/dependency_groups.h"
 #include "common/map/scenario.h"
 #include "common/mapf/guidance_planner.h"
+#include "common/plan/agent_body.h"
 #include "common/plan/agent_plan.h"
 #include "common/world/static_world.h"
 
@@ -28,6 +29,9 @@ struct FleetPlan {
   GuidanceSummary guidance;
   // members[c][d]: agents crossing corridor c in direction d (empty without dependencies).
   std::vector<std::array<std::vector<int>, 2>> dependencyGroups;
+  // Per agent, its true radius and maximum speed (issue 21 item 3); empty, or every one the
+  // run's parameters, for a fleet of one kind of robot.
+  std::vector<AgentBody> bodies;
 };
 
 // Agents whose paths start inside one corridor in opposite directions would both hold it from the

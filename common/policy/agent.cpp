@@ -27,6 +27,26 @@ Agent::Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behavi
   if (behaviour.fallback) fallback_.controller.emplace(fallbackWindow);
 }
 
+const Params& Agent::ownParams(const StaticWorld& world) {
+  if (!bodies_) return world.params;
+  if (!own_) {
+    const auto id = static_cast<std::size_t>(id_);
+    own_ = paramsFor(world.params, id < bodies_->size()
+                                       ? (*bodies_)[id]
+                                       : AgentBody{world.params.radius, world.params.maxSpeed});
+    fastest_ = fastestSpeed(*bodies_, world.params);
+    waypoints_.setBody(own_->radius, own_->velocityRadius());
+    corridors_.setMaxSpeed(own_->maxSpeed);
+  }
+  return *own_;
+}
+
+double Agent::combinedWith(const StaticWorld& world, const AgentState& s, double margin) const {
+  const auto id = static_cast<std::size_t>(s.id);
+  const double theirs = id < bodies_->size() ? (*bodies_)[id].radius : world.params.radius;
+  return own_->radius + margin + theirs + margin;
+}
+
 void Agent::selectNeighbours(const StaticWorld& world, const SelfState& self,
                              const std::vector<const AgentState*>& seen) {
   const double rangeSq = world.params.observationRange * world.params.observationRange;
@@ -117,9 +137,9 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
   d.mode = AgentMode::kMapf;
   d.waypoint = cmd.target;
   d.preferredVelocity = cmd.kind == Kind::kMove
-                            ? towards(world.params, self.position, cmd.target, true)
+                            ? towards(ownParams(world), self.position, cmd.target, true)
                             : Vec2::Zero();
-  Params orca = world.params;
+  Params orca = ownParams(world);
   orca.safetyMargin = std::min(orca.safetyMargin, kFallbackSafetyMargin);
   orca.timeHorizon = std::min(orca.timeHorizon, kFallbackTimeHorizon);
   orca.timeHorizonObst = std::min(orca.wallHorizon(), kFallbackTimeHorizon);
@@ -128,7 +148,12 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
   const std::int32_t group = controller.group();
   for (const auto& [dist, s] : selected_.ranked) {
     const bool fellow = group >= 0 && s->fallbackGroup == group;
-    combinedRadii.push_back(memberCombinedRadius(fellow, world.params) + s->uncertainty);
+    // Robots of different sizes keep the sum of their radii, each with the margin it keeps.
+    const double margin = fellow ? std::min(world.params.safetyMargin, kFallbackSafetyMargin)
+                                 : world.params.safetyMargin;
+    const double combined =
+        bodies_ ? combinedWith(world, *s, margin) : memberCombinedRadius(fellow, world.params);
+    combinedRadii.push_back(combined + s->uncertainty);
   }
   d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
                                    selected_.discs, world.obstacles, world.grid, orca,
@@ -138,6 +163,7 @@ bool Agent::decideFallback(const StaticWorld& world, std::int64_t step, const Se
 
 Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfState& self,
                        const Inbox& inbox) {
+  const Params& own = ownParams(world);
   selectNeighbours(world, self, inbox.states);
   waypoints_.update(world, self.position, behaviour_.losRepair);
 
@@ -178,7 +204,7 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
     // Out of its goal's corridor for a claim it is in the way of; it comes back by a claim.
     driftOrigin_.reset();
     d.waypoint = *clearingTarget;
-    d.preferredVelocity = towards(world.params, self.position, d.waypoint, false);
+    d.preferredVelocity = towards(own, self.position, d.waypoint, false);
     d.mode = AgentMode::kOrca;
   } else {
     driftOrigin_.reset();
@@ -188,7 +214,7 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
                                     : YieldDecision{};
     if (yield.target) d.waypoint = *yield.target;
     d.preferredVelocity = yield.velocity ? *yield.velocity
-                                         : towards(world.params, self.position, d.waypoint,
+                                         : towards(own, self.position, d.waypoint,
                                                    waypoints_.onFinalLeg() && !yield.target);
     d.mode = parked ? AgentMode::kParked : AgentMode::kOrca;
   }
@@ -199,18 +225,23 @@ Decision Agent::decide(const StaticWorld& world, std::int64_t step, const SelfSt
     // Keep clear of everywhere an aged neighbour may have got to since its state. A silent
     // neighbour's disc grows at max speed, faster than the agent can leave it: once it could
     // reach the agent within a cycle, the agent stops (the neighbour, if alive, sees it stand).
-    const double body = 2.0 * world.params.velocityRadius();
-    const double step = world.params.maxSpeed * world.params.dt;
-    const double silent = world.params.maxSpeed * kSilentAfterSeconds;
+    // Aged states grow at the fleet's fastest speed (the ageing rule's).
+    const double step = own.maxSpeed * world.params.dt;
+    const double silent = (bodies_ ? fastest_ : world.params.maxSpeed) * kSilentAfterSeconds;
     for (const AgentState* s : selected_.states) {
+      const double body =
+          bodies_ ? combinedWith(world, *s, own.safetyMargin) : 2.0 * world.params.velocityRadius();
       const double apart = (s->position - self.position).norm();
       if (s->uncertainty > silent && apart < body + s->uncertainty + step) stop = true;
       combinedRadii.push_back(body + s->uncertainty);
     }
+  } else if (bodies_) {
+    for (const AgentState* s : selected_.states)
+      combinedRadii.push_back(combinedWith(world, *s, own.safetyMargin));
   }
   d.velocity = computeOrcaVelocity(MovingDisc{self.position, self.velocity}, d.preferredVelocity,
-                                   selected_.discs, world.obstacles, world.grid, world.params,
-                                   orca_.scratch, orca_.walls, combinedRadii, self.trackable);
+                                   selected_.discs, world.obstacles, world.grid, own, orca_.scratch,
+                                   orca_.walls, combinedRadii, self.trackable);
   if (stop) d.velocity = Vec2::Zero();
   return d;
 }

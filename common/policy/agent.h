@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "common/config/behaviour.h"
 #include "common/fallback/fallback_controller.h"
 #include "common/orca/compute_velocity.h"
+#include "common/plan/agent_body.h"
 #include "common/plan/agent_plan.h"
 #include "common/policy/agent_yield.h"
 #include "common/policy/corridor_tracker.h"
@@ -63,6 +65,14 @@ class Agent {
   Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour);
   // With behaviour.fallback: the -MAPF trigger's window of `fallbackWindow` steps.
   Agent(std::int32_t id, Vec2 goal, const AgentPlan& plan, Behaviour behaviour, int fallbackWindow);
+
+  // A fleet of robots of different sizes and speeds (issue 21 item 3): every agent's body, by id,
+  // from the plan. The agent decides with its own radius and maximum speed and keeps the sum of
+  // its and each neighbour's radius (plus both margins) from it. Never set, or unset for a fleet
+  // of one kind of robot: every agent is the parameters'. Before the first decide().
+  void useBodies(std::shared_ptr<const std::vector<AgentBody>> fleet) {
+    bodies_ = std::move(fleet);
+  }
 
   std::int32_t id() const { return id_; }
   const Vec2& goal() const { return goal_; }
@@ -128,6 +138,10 @@ class Agent {
     OrcaScratch scratch;
   };
 
+  // The parameters it decides with: the run's, or with its own body (useBodies).
+  const Params& ownParams(const StaticWorld& world);
+  // Its and neighbour `s`'s radii plus the margin `margin` each, under useBodies.
+  double combinedWith(const StaticWorld& world, const AgentState& s, double margin) const;
   void selectNeighbours(const StaticWorld& world, const SelfState& self,
                         const std::vector<const AgentState*>& seen);
   // The read-only view the yield and the drift decide on, once the route is settled this step.
@@ -150,6 +164,10 @@ class Agent {
   std::optional<Vec2> driftOrigin_;  // where the current wait for a corridor began
   GoalMouth goalMouth_;              // found on the first step it may yield
   Fallback fallback_;
+  // Its body among the fleet's (useBodies), and what it decides with then.
+  std::shared_ptr<const std::vector<AgentBody>> bodies_;
+  std::optional<Params> own_;
+  double fastest_ = 0.0;  // the fleet's fastest maximum speed
   // Rebuilt every step.
   Selected selected_;
   Orca orca_;

@@ -210,7 +210,7 @@ double CorridorTracker::distanceToEntry(const StaticWorld& world, const Vec2& po
 std::int64_t CorridorTracker::stepsToArrive(const StaticWorld& world, const Vec2& position) const {
   if (atCorridor(world, position)) return 0;
   const double distance = distanceToEntry(world, position);
-  const double stride = world.params.maxSpeed * world.params.dt;
+  const double stride = (maxSpeed_ < 0.0 ? world.params.maxSpeed : maxSpeed_) * world.params.dt;
   return static_cast<std::int64_t>(std::ceil(distance / stride));
 }
 

@@ -91,6 +91,11 @@ class CorridorTracker {
     return next_ < legs_.size() ? &legs_[next_].traversal : nullptr;
   }
 
+ public:
+  // An agent whose maximum speed is not the run's (issue 21 item 3): its time to reach a corridor
+  // is counted at its own speed.
+  void setMaxSpeed(double maxSpeed) { maxSpeed_ = maxSpeed; }
+
  private:
   // kDeferring: back out of its goal's corridor after clearing it, holding back without a claim
   // while the claim it cleared the way for (or any other in the way of its goal) is outside.
@@ -212,7 +217,8 @@ class CorridorTracker {
   double grantBest_ = 0.0;
   std::int64_t grantProgressStep_ = 0;
   bool prepared_ = false;
-  int goalCorridor_ = -1;  // the corridor the goal is in, -1: none
+  double maxSpeed_ = -1.0;  // < 0: the parameters' (setMaxSpeed)
+  int goalCorridor_ = -1;   // the corridor the goal is in, -1: none
   std::int32_t goalIndex_ = -1;
   // In its goal's corridor with its plan done (parked there, or clearing out of it), until it is
   // out: then it claims its way back in.

@@ -46,9 +46,7 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
     const bool pushedPast =
         repairLineOfSight && distSq < passedSq && beyond.dot(next - current()) > 0.0;
     if (!reached && !pushedPast) break;
-    if (repairLineOfSight &&
-        !lineOfSight(world.grid, position, next, world.params.velocityRadius()))
-      break;
+    if (repairLineOfSight && !lineOfSight(world.grid, position, next, clearance(world))) break;
     ++next_;
   }
   if (!repairLineOfSight) return;
@@ -68,7 +66,7 @@ void WaypointFollower::update(const StaticWorld& world, const Vec2& position,
   checkedIndex_ = next_;
   // The true radius decides "out of sight": testing with the margin would fire on every nudge
   // towards a wall. Repaired legs are pulled with the margin, as the plan's were.
-  const double r = world.params.radius;
+  const double r = trueRadius(world);
   if (lineOfSight(world.grid, position, current(), r + kCheckSlack)) {
     checkedSlack_ = kCheckSlack;
   } else if (lineOfSight(world.grid, position, current(), r)) {
@@ -131,10 +129,10 @@ void WaypointFollower::repair(const StaticWorld& world, const Vec2& position) {
       ++k;
     return k;
   };
-  std::size_t first = lastVisible(world.params.velocityRadius());
-  if (first == 0) first = lastVisible(world.params.radius);
+  std::size_t first = lastVisible(clearance(world));
+  if (first == 0) first = lastVisible(trueRadius(world));
   const std::vector<Cell> rest(path->begin() + static_cast<std::ptrdiff_t>(first), path->end());
-  std::vector<Vec2> pulled = stringPull(grid, rest, world.params.velocityRadius());
+  std::vector<Vec2> pulled = stringPull(grid, rest, clearance(world));
   // The last pulled point is the current waypoint's cell; the waypoint itself is already listed.
   if (pulled.size() > 1 || absSq(pulled.back() - current()) < kSamePointSq) pulled.pop_back();
   if (pulled.empty()) return;
@@ -142,6 +140,14 @@ void WaypointFollower::repair(const StaticWorld& world, const Vec2& position) {
                     pulled.end());
   checkedIndex_ = next_;
   ++repairs_;
+}
+
+double WaypointFollower::trueRadius(const StaticWorld& world) const {
+  return radius_ < 0.0 ? world.params.radius : radius_;
+}
+
+double WaypointFollower::clearance(const StaticWorld& world) const {
+  return velocityRadius_ < 0.0 ? world.params.velocityRadius() : velocityRadius_;
 }
 
 }  // namespace corca

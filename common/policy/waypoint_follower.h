@@ -15,6 +15,12 @@ class WaypointFollower {
   explicit WaypointFollower(std::vector<Vec2> waypoints);
 
   void update(const StaticWorld& world, const Vec2& position, bool repairLineOfSight);
+  // An agent whose radius is not the run's (issue 21 item 3): sight and repaired legs are tested
+  // with its own true radius and its own radius plus the margin. Unset: the parameters'.
+  void setBody(double radius, double velocityRadius) {
+    radius_ = radius;
+    velocityRadius_ = velocityRadius;
+  }
 
   const Vec2& current() const { return waypoints_[next_]; }
   const Vec2& goal() const { return waypoints_.back(); }
@@ -50,6 +56,10 @@ class WaypointFollower {
   int stepsInCell_ = 0;
   Vec2 checkedAt_ = Vec2::Zero();
   double checkedSlack_ = 0.0;
+  double radius_ = -1.0;  // < 0: the parameters'
+  double velocityRadius_ = -1.0;
+  double trueRadius(const StaticWorld& world) const;
+  double clearance(const StaticWorld& world) const;
   std::size_t checkedIndex_ = static_cast<std::size_t>(-1);
 };
 

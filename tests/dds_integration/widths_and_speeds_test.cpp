@@ -1,6 +1,6 @@
 // Robots of different sizes and speeds over DDS (issue 21 item 3): the setup carries the plan's
 // bodies to every process, so a lock-step `corca launch` of a mixed fleet gives exactly the
-// in-process run. Domain 260.
+// in-process run. Domain 229 (DDS domain ids stop at 232).
 #include <gtest/gtest.h>
 
 #include "dds_process.h"
@@ -9,7 +9,7 @@ namespace corca::it {
 namespace {
 
 TEST(Bodies, MixedFleetLaunchEqualsInProcess) {
-  constexpr int kDomain = 260;
+  constexpr int kDomain = 229;
   DomainGuard guard(kDomain);
   TempDir dir("bodies");
   // Small fast and large slow robots through the Gap, two agents per process.

@@ -1,13 +1,13 @@
 // Robots of different sizes and speeds in one fleet (issue 21 item 3): the bodies' rules, ORCA
 // and the referee at the sum of the true radii, a mixed crossing solved in-process, and a plan
 // that carries the bodies through a file.
-#include "common/plan/agent_body.h"
-
 #include <gtest/gtest.h>
 
 #include "common/engine/run_monitor.h"
 #include "common/engine/simulation.h"
 #include "common/map/input_error.h"
+#include "common/map/validate.h"
+#include "common/plan/agent_body.h"
 #include "io/plan_io.h"
 #include "tests/unit/test_grids.h"
 
@@ -141,6 +141,26 @@ TEST(AgentBody, RefereeJudgesContactsAtTheSumOfTrueRadii) {
   wallBig.useRadii({0.35, 0.2});
   wallBig.observe(1, byWall, still);
   EXPECT_EQ(wallBig.obstacleCollisions(), 1);
+}
+
+TEST(AgentBody, StartsKeepTheSumOfTheirRadiiApart) {
+  const Grid grid = crossingGrid();
+  Scenario s;
+  s.source = "x.scenario";
+  s.mapWidth = grid.width();
+  s.mapHeight = grid.height();
+  s.agents = {task(Vec2(4.0, 4.5), Vec2(1.5, 1.5), 1, 0.2, 1.0),
+              task(Vec2(4.5, 4.5), Vec2(5.5, 5.5), 2, 0.25, 1.0)};
+  EXPECT_NO_THROW(validateInstance(grid, s, 0.3, ""));  // 0.5 apart, radii sum 0.45
+  s.agents[1].radius = 0.35;
+  try {
+    validateInstance(grid, s, 0.3, "");
+    FAIL() << "starts closer than the sum of their radii were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.scenario:2: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sum of their radii = 0.55"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(AgentBody, PlanFileCarriesTheBodies) {

@@ -67,9 +67,9 @@ class AgentProcess {
     block_->setSolveObserver(&solveTimer_);
     book_.emplace(fleet_.world->params, fleet_.plan);
     bus_.emplace(busFor(*fleet_.world));
-    bus_->setFaults(options_.faults, fleet_.world->params.dt, fleet_.world->params.maxSpeed);
-    gate_.emplace(intake::boundsOf(fleet_.world->grid, fleet_.world->params.maxSpeed),
-                  fleet_.tasks.size());
+    const double fastest = fastestSpeed(fleet_.plan.bodies, fleet_.world->params);
+    bus_->setFaults(options_.faults, fleet_.world->params.dt, fastest);
+    gate_.emplace(intake::boundsOf(fleet_.world->grid, fastest), fleet_.tasks.size());
 
     idl::Ready ready;
     ready.first_agent(options_.first);

@@ -35,7 +35,7 @@ struct HeadOn {
   std::vector<std::array<std::vector<int>, 2>> groups;
 };
 
-struct Outcome {
+struct HandshakeOutcome {
   bool breach = false;         // both granted or inside, opposite directions (the handshake)
   bool bothInTheDoor = false;  // both standing in the door cell at once
   bool bothThrough = false;
@@ -45,7 +45,8 @@ struct Outcome {
 
 // Runs the pair: tokens of step k arrive at k + 1 + delay (uniform in [0, maxDelay]), each lost
 // with probability `loss` while step < healAt; from then on every token arrives at the next step.
-Outcome run(bool handshake, int maxDelay, double loss, std::uint32_t seed, std::int64_t healAt) {
+HandshakeOutcome runTracker(bool handshake, int maxDelay, double loss, std::uint32_t seed,
+                            std::int64_t healAt) {
   HeadOn f;
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> delay(0, maxDelay);
@@ -65,7 +66,7 @@ Outcome run(bool handshake, int maxDelay, double loss, std::uint32_t seed, std::
   const auto cellOf = [&](std::int32_t a) { return f.world.grid.cellAt(positionOf(a)); };
   std::multimap<std::int64_t, HandshakeToken> handshakesInFlight;
   std::multimap<std::int64_t, CorridorToken> tokensInFlight;
-  Outcome out;
+  HandshakeOutcome out;
   constexpr std::int64_t kSteps = 3000;
   for (std::int64_t step = 0; step < kSteps; ++step) {
     std::vector<CorridorToken> delivered;
@@ -128,7 +129,7 @@ Outcome run(bool handshake, int maxDelay, double loss, std::uint32_t seed, std::
 }
 
 TEST(CorridorTrackerHandshake, HeadOnAtADoorOneWaitsWhileTheOtherPasses) {
-  const Outcome o = run(true, 0, 0.0, 1, 0);
+  const HandshakeOutcome o = runTracker(true, 0, 0.0, 1, 0);
   EXPECT_FALSE(o.breach);
   EXPECT_FALSE(o.bothInTheDoor);
   EXPECT_TRUE(o.bothThrough) << "after " << o.steps << " steps";
@@ -140,7 +141,7 @@ TEST(CorridorTrackerHandshake, NeverBothDirectionsUnderDelayAndLossAndBothPassOn
   for (std::uint32_t seed = 1; seed <= 300; ++seed) {
     const int maxDelay = static_cast<int>(seed % 9);
     const double loss = 0.1 * static_cast<double>(seed % 6);
-    const Outcome o = run(true, maxDelay, loss, seed, 200);
+    const HandshakeOutcome o = runTracker(true, maxDelay, loss, seed, 200);
     ASSERT_FALSE(o.breach) << "seed " << seed;
     ASSERT_FALSE(o.bothInTheDoor) << "seed " << seed;
     ASSERT_TRUE(o.bothThrough) << "seed " << seed << " after " << o.steps << " steps";
@@ -152,12 +153,12 @@ TEST(CorridorTrackerHandshake, NeverBothDirectionsUnderDelayAndLossAndBothPassOn
 TEST(CorridorTrackerHandshake, TheStepRuleUnderDelayBreaksWhatTheHarnessChecks) {
   int breaches = 0;
   for (std::uint32_t seed = 1; seed <= 50; ++seed) {
-    const Outcome o = run(false, 6, 0.0, seed, 1 << 20);
+    const HandshakeOutcome o = runTracker(false, 6, 0.0, seed, 1 << 20);
     if (o.breach && o.bothInTheDoor) ++breaches;
   }
   EXPECT_GT(breaches, 0);
   // Without delay the step rule is safe too.
-  const Outcome o = run(false, 0, 0.0, 1, 0);
+  const HandshakeOutcome o = runTracker(false, 0, 0.0, 1, 0);
   EXPECT_FALSE(o.breach);
   EXPECT_TRUE(o.bothThrough);
 }

@@ -16,6 +16,8 @@
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
 #include "dds/ready_roster.h"
+#include "dds/security.h"
+#include "dds/security_names.h"
 #include "dds/setup_cache.h"
 #include "dds/take.h"
 
@@ -115,6 +117,8 @@ class AgentProcess {
   static dds::BusOptions busOptions(const AgentOptions& o) {
     dds::BusOptions b = o.process.bus;
     b.name = "corca-agent " + blockName(o.first, o.count);
+    if (!b.security.empty())
+      b.securityPartition = dds::security::agentIdentity(o.first, o.count).partition();
     return b;
   }
 
@@ -197,6 +201,9 @@ class AgentProcess {
     auto& arrived = pending_[tick.step()];
     while (!stop_) {
       for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(inboxReader_)) {
+        if (!senders_.speaksFor(dds::writerPrefix(info), bundle.first_agent(),
+                                blockSize(tick, bundle.first_agent())))
+          continue;
         if (bundle.step() >= tick.step()) pending_[bundle.step()].push_back(std::move(bundle));
       }
       if (static_cast<std::int32_t>(arrived.size()) >= due) return true;
@@ -300,6 +307,14 @@ class AgentProcess {
 
   void toSimHost(const idl::StateBundle& bundle) { write(statesWriter_, bundle); }
 
+  // How many agents the tick's layout gives the block starting at `first` (0: none).
+  static std::int32_t blockSize(const idl::Tick& tick, std::int32_t first) {
+    const auto& firsts = tick.process_first();
+    for (std::size_t p = 0; p < firsts.size() && p < tick.process_count().size(); ++p)
+      if (firsts[p] == first) return tick.process_count()[p];
+    return 0;
+  }
+
   // Into the inbox of every process that hosts one of the bundle's audience.
   void toPeers(const idl::StateBundle& bundle, const idl::Tick& tick) {
     const AgentSet audience = AgentSet::fromWords(bundle.audience());
@@ -314,6 +329,8 @@ class AgentProcess {
   const std::atomic<bool>& stop_;
   dds::Wakeup wakeup_;
   dds::Participant participant_;
+  // With --security: inbox bundles only from the holder of the certificate of their block.
+  dds::SenderCheck senders_{options_.process.bus};
   TickFollower follower_;
   Clock::time_point processStart_ = Clock::now();
   fdds::DataReader* setupReader_ = nullptr;

@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
       options.first = id;
       options.count = 1;
     }
+    options.process.bus.security = conf.security;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? corca::kExitOk : corca::kExitUsage;

@@ -34,6 +34,7 @@
 #include "dds/process_main.h"
 #include "dds/ready_roster.h"
 #include "dds/robot_link.h"
+#include "dds/security_names.h"
 #include "dds/setup_cache.h"
 #include "dds/take.h"
 
@@ -128,6 +129,8 @@ class WallAgent {
   static dds::BusOptions busOptions(const AgentOptions& o) {
     dds::BusOptions b = o.process.bus;
     b.name = "corca-agent " + blockName(o.first, o.count);
+    if (!b.security.empty())
+      b.securityPartition = dds::security::agentIdentity(o.first, o.count).partition();
     return b;
   }
   std::string name() const { return blockName(options_.first, options_.count); }

@@ -10,6 +10,7 @@
 #include "common/map/input_error.h"
 #include "dds/fleet_setup.h"
 #include "dds/ready_roster.h"
+#include "dds/security.h"
 #include "dds/take.h"
 #include "io/instance.h"
 #include "io/plan_io.h"
@@ -58,12 +59,14 @@ int runCoordinator(const CoordinatorOptions& options, const std::atomic<bool>& s
     throw std::runtime_error("cannot publish the setup");
 
   dds::ReadyRoster roster(plan.agents.size(), setup.run_id());
+  dds::SenderCheck senders(bus);  // with --security: notes only from their block's certificate
   const auto deadline = Clock::now() + std::chrono::duration<double>(options.process.waitSeconds);
   std::uint64_t seen = wakeup.count();
   while (!(roster.agentsComplete() && roster.simHostSeen())) {
     if (stop) return kExitInterrupted;
     for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader))
-      roster.add(note, dds::writerPrefix(info));
+      if (senders.speaksFor(dds::writerPrefix(info), note.first_agent(), note.agent_count()))
+        roster.add(note, dds::writerPrefix(info));
     if (roster.agentsComplete() && roster.simHostSeen()) break;
     if (Clock::now() > deadline) {
       std::string missing = roster.agentsComplete() ? "" : dds::idList(roster.missing());

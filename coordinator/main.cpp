@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   try {
     if (const auto code = corca::coordinator::parseCoordinatorCommandLine(app, argc, argv, conf))
       return *code;
+    options.process.bus.security = conf.security;
   } catch (const CLI::ParseError& e) {
     return corca::flags::exitAfterParse(app, e);
   }

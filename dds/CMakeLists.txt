@@ -9,12 +9,18 @@ set(CORCA_DDS_FLAGS_FILES dds/bus_options.h dds/bus_flags.h dds/bus_flags.cpp dd
 add_library(corca_dds_flags STATIC ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp
                                    ${PROJECT_SOURCE_DIR}/dds/robot_flags.cpp)
 target_link_libraries(corca_dds_flags PUBLIC CLI11::CLI11)
+# DDS-Security's names and documents (dds/security_names.h), for `corca keys` and the adapter.
+find_package(OpenSSL REQUIRED)
+list(APPEND CORCA_DDS_FLAGS_FILES dds/security_names.h dds/security_names.cpp)
+target_sources(corca_dds_flags PRIVATE ${PROJECT_SOURCE_DIR}/dds/security_names.cpp)
+target_link_libraries(corca_dds_flags PUBLIC OpenSSL::Crypto)
 corca_layer(dds_flags TARGET corca_dds_flags SOURCES ${CORCA_DDS_FLAGS_FILES})
 corca_unity(corca_dds_flags)
 
 file(GLOB CORCA_DDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM CORCA_DDS_SOURCES ${PROJECT_SOURCE_DIR}/dds/bus_flags.cpp
      ${PROJECT_SOURCE_DIR}/dds/robot_flags.cpp)
+list(REMOVE_ITEM CORCA_DDS_SOURCES ${PROJECT_SOURCE_DIR}/dds/security_names.cpp)
 add_library(corca_dds STATIC ${CORCA_DDS_SOURCES})
 # spdlog is PUBLIC: every DDS process logs through the logger that process_main sets up.
 target_link_libraries(

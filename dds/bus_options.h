@@ -12,6 +12,10 @@ struct BusOptions {
   std::string profileFile;        // for transport "profile": the XML file to load
   double leaseSeconds = 2.0;      // peers give this process up after this long without news
   std::string name = "corca";
+  // DDS-Security (docs/security.md): the process's folder from `corca keys` (empty: off), and the
+  // partition its writers publish in (an agent's block; empty: its certificate's role's).
+  std::string security;
+  std::string securityPartition;
 };
 
 }  // namespace corca::dds

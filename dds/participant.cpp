@@ -9,6 +9,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <stdexcept>
 
+#include "dds/security.h"
 #include "idl/corca_messagesPubSubTypes.h"
 
 namespace corca::dds {
@@ -115,6 +116,7 @@ fdds::DomainParticipantQos participantQos(const BusOptions& options) {
     throw std::invalid_argument("unknown transport '" + options.transport +
                                 "' (expected udp, shm or profile)");
   }
+  applySecurity(qos, options);
   return qos;
 }
 
@@ -164,9 +166,18 @@ Participant::Participant(const BusOptions& options) : options_(options) {
                                 std::to_string(options.domain));
   participant_ = factory->create_participant(options.domain, participantQos(options), this,
                                              fdds::StatusMask::none());
-  if (!participant_) throw std::runtime_error("cannot create a DDS participant");
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!participant_)
+    throw std::runtime_error(options.security.empty()
+                                 ? "cannot create a DDS participant"
+                                 : "cannot create a DDS participant: Fast DDS refused the "
+                                   "security files of " +
+                                       options.security);
+  fdds::PublisherQos publisherQos = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos subscriberQos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  applySecurity(publisherQos, options);
+  applySecurity(subscriberQos, options);
+  publisher_ = participant_->create_publisher(publisherQos);
+  subscriber_ = participant_->create_subscriber(subscriberQos);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher");
   topics_.assign(6, nullptr);
 }
@@ -235,7 +246,9 @@ fdds::DataWriter* Participant::createWriter(fdds::Topic* topic, TopicKind kind) 
   // The setup is large (the whole plan) and goes out in fragments.
   if (kind == TopicKind::kSetup) qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
   fdds::DataWriter* w = publisher_->create_datawriter(topic, qos);
-  if (!w) throw std::runtime_error(std::string("cannot create writer for ") + specOf(kind).name);
+  if (!w)
+    throw std::runtime_error("cannot create writer for " + topic->get_name() +
+                             securityRefusal(options_));
   return w;
 }
 
@@ -260,7 +273,9 @@ fdds::DataReader* Participant::reader(TopicKind kind, Wakeup& wakeup) {
   listeners_.push_back(std::make_unique<ReaderListener>(wakeup));
   fdds::DataReader* r =
       subscriber_->create_datareader(topic(kind), readerQos(kind), listeners_.back().get());
-  if (!r) throw std::runtime_error(std::string("cannot create reader for ") + specOf(kind).name);
+  if (!r)
+    throw std::runtime_error(std::string("cannot create reader for ") + specOf(kind).name +
+                             securityRefusal(options_));
   return r;
 }
 

@@ -11,6 +11,7 @@
 
 #include "common/map/input_error.h"
 #include "dds/robot_link.h"
+#include "dds/security.h"
 #include "io/process/exit_codes.h"
 
 namespace corca::dds {
@@ -112,11 +113,16 @@ std::string confWithoutFlag(std::string what, const std::string& flag) {
   return what;
 }
 
-void warnSecurity(const std::string& program, const ConfFlags& flags) {
-  if (flags.security.empty()) return;
-  std::cerr << program << ": warning: --security " << flags.security
-            << ": DDS-Security is not built yet; this process's traffic is neither "
-               "authenticated nor encrypted\n";
+// A security folder that lacks a file stops the process here, before it joins (docs/security.md).
+std::optional<int> checkSecurity(const std::string& program, const ConfFlags& flags) {
+  if (flags.security.empty()) return std::nullopt;
+  try {
+    security::checkSecurityFolder(flags.security);
+  } catch (const security::SecurityFileError& e) {
+    std::cerr << program << ": usage error: --security: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -126,7 +132,7 @@ void addConfFlags(CLI::App& app, ConfFlags& flags) {
                  "Read the process's settings from FILE, Protobuf text with one key per flag "
                  "(docs/deploy.md); flags on the command line win");
   app.add_option("--security", flags.security,
-                 "DDS-Security's folder (certificates, governance): checked, not applied yet")
+                 "DDS-Security: this process's folder from `corca keys` (docs/security.md)")
       ->check(CLI::ExistingDirectory);
 }
 
@@ -168,8 +174,7 @@ std::optional<int> parseWithConf(CLI::App& app, int argc, const char* const* arg
   const auto path = confOnCommandLine(argc, argv);
   if (!path) {
     app.parse(argc, argv);
-    warnSecurity(rules.program, flags);
-    return std::nullopt;
+    return checkSecurity(rules.program, flags);
   }
   std::vector<std::string> args(argv, argv + argc);
   std::vector<std::string> fromConf;  // the flags the conf added
@@ -255,8 +260,7 @@ std::optional<int> parseWithConf(CLI::App& app, int argc, const char* const* arg
     std::cerr << rules.program << ": error: " << e.what() << "\n";
     return kExitInvalidInput;
   }
-  warnSecurity(rules.program, flags);
-  return std::nullopt;
+  return checkSecurity(rules.program, flags);
 }
 
 void checkRobotConf(const ConfFile& file, const RobotFlags& robot) {

@@ -23,9 +23,9 @@ namespace corca::dds {
 // The flags every process's conf brings: --conf itself and --security.
 struct ConfFlags {
   std::string path;  // --conf FILE
-  // --security DIR: the folder of DDS-Security's certificates and governance files. Checked to
-  // be a folder and carried, not applied: DDS-Security is not built yet, and a process given one
-  // says so on stderr rather than pretend its traffic is protected.
+  // --security DIR: this process's folder from `corca keys` (docs/security.md). Every file is
+  // checked to be readable when the command line is parsed; the process copies it into its
+  // BusOptions, whose participant then loads it.
   std::string security;
 };
 void addConfFlags(CLI::App& app, ConfFlags& flags);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "dds/security.h"
 #include "dds/take.h"
 
 namespace corca::dds {
@@ -39,10 +40,13 @@ std::vector<membership::HostedBlock> awaitAgents(eprosima::fastdds::dds::DataRea
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(flags.waitSeconds);
   ReadyRoster roster(agents, runId);
+  SenderCheck senders(flags.bus);  // with --security: notes only from their block's certificate
   std::uint64_t seen = wakeup.count();
   for (;;) {
     if (stop) throw std::runtime_error("interrupted while waiting for the agents");
-    for (auto& [note, info] : takeAll<idl::Ready>(reader)) roster.add(note, writerPrefix(info));
+    for (auto& [note, info] : takeAll<idl::Ready>(reader))
+      if (senders.speaksFor(writerPrefix(info), note.first_agent(), note.agent_count()))
+        roster.add(note, writerPrefix(info));
     if (roster.agentsComplete()) return roster.blocks();
     if (std::chrono::steady_clock::now() > deadline)
       throw std::runtime_error(membership::neverReadyText(roster.missing(), flags.bus.domain));

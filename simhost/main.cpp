@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
     } catch (const corca::dds::BadRobotInterface& e) {
       throw CLI::ValidationError(e.what());
     }
+    options.process.bus.security = conf.security;
     if (!fault.empty()) {
       try {
         const corca::faults::FaultSpec spec = corca::faults::parseFaultSpec(fault);

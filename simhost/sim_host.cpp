@@ -22,6 +22,7 @@
 #include "dds/peer_events.h"
 #include "dds/process_main.h"
 #include "dds/ready_roster.h"
+#include "dds/security.h"
 #include "dds/take.h"
 #include "io/map_files.h"
 #include "io/plan_io.h"
@@ -133,6 +134,8 @@ class SimHost {
   // Ready notes seen mid-run: a restarted process announcing itself, or a stranger.
   void feedReadyNotes() {
     for (auto& [note, info] : dds::takeAll<idl::Ready>(readyReader_)) {
+      if (!senders_.speaksFor(dds::writerPrefix(info), note.first_agent(), note.agent_count()))
+        continue;
       const std::string who = dds::blockName(note.first_agent(), note.agent_count()) + " (pid " +
                               std::to_string(note.pid()) + ")";
       switch (membership_->announce(dds::noteOf(note), dds::peerOf(dds::writerPrefix(info)))) {
@@ -178,6 +181,9 @@ class SimHost {
     for (;;) {
       for (auto& [bundle, info] : dds::takeAll<idl::StateBundle>(statesReader_)) {
         const std::int32_t first = bundle.first_agent();
+        const membership::Block* claimed = blockOf(first);
+        if (claimed && !senders_.speaksFor(dds::writerPrefix(info), first, claimed->count))
+          continue;
         switch (
             membership_->bundleSeen(first, bundle.step(), dds::peerOf(dds::writerPrefix(info)))) {
           case RunMembership::Fate::kHosted:
@@ -357,6 +363,8 @@ class SimHost {
   const std::atomic<bool>& stop_;
   dds::Wakeup wakeup_;
   dds::Participant participant_;
+  // With --security: ready notes and bundles only from the holder of their block's certificate.
+  dds::SenderCheck senders_{options_.process.bus};
   fdds::DataReader* setupReader_ = nullptr;
   fdds::DataReader* readyReader_ = nullptr;
   fdds::DataReader* statesReader_ = nullptr;

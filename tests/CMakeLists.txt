@@ -23,6 +23,8 @@ endif()
 file(GLOB CORCA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(corca_unit_tests ${CORCA_UNIT_TESTS})
 target_link_libraries(corca_unit_tests PRIVATE corca_core corca_io corca_sweep GTest::gtest_main)
+# DDS-Security's names and documents (tests/unit/security_names_test.cpp): no Fast DDS.
+target_link_libraries(corca_unit_tests PRIVATE corca_dds_flags)
 corca_layer(unit_tests TARGET corca_unit_tests SOURCES tests/unit)
 corca_unity(corca_unit_tests)
 # Two tests hold a rule against a brute-force oracle over many random cases: they compile with the
@@ -104,6 +106,13 @@ if(CORCA_DDS_INTEGRATION_TESTS)
             CORCA_SIMHOST_BIN="$<TARGET_FILE:corca-simhost>"
             CORCA_COORDINATOR_BIN="$<TARGET_FILE:corca-coordinator>")
   add_dependencies(corca_dds_integration_tests corca corca-agent corca-simhost corca-coordinator)
+  # A rogue holder of an agent's certificate (tests/dds/security_rogue.cpp, security_test.cpp).
+  add_executable(corca_security_rogue ${CMAKE_CURRENT_SOURCE_DIR}/dds/security_rogue.cpp)
+  target_link_libraries(corca_security_rogue PRIVATE corca_dds corca_idl)
+  corca_test_set(corca_security_rogue dds)
+  add_dependencies(corca_dds_integration_tests corca_security_rogue)
+  target_compile_definitions(corca_dds_integration_tests
+                             PRIVATE CORCA_ROGUE_BIN="$<TARGET_FILE:corca_security_rogue>")
   # COST: started first, so that these long runs are not what the suite ends waiting for.
   corca_test_set(corca_dds_integration_tests dds)
   if("dds" IN_LIST CORCA_TESTS)

@@ -17,7 +17,7 @@ int appMain(int argc, char** argv) {
   std::vector<Command> commands = {
       addRunCommand(app),    addGenGapCommand(app),  addSweepCommand(app), addBenchCommand(app),
       addRenderCommand(app), addInspectCommand(app), addPlanCommand(app),  addReplayCommand(app),
-      addReportCommand(app), addLaunchCommand(app)};
+      addReportCommand(app), addLaunchCommand(app),  addKeysCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

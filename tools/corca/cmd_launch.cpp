@@ -20,6 +20,7 @@
 #include "common/faults/fault_parse.h"
 #include "dds/bus_flags.h"
 #include "dds/robot_flags.h"
+#include "dds/security_names.h"
 #include "io/config_io.h"
 #include "io/flags/instance_flags.h"
 #include "io/flags/output_flags.h"
@@ -57,6 +58,7 @@ struct LaunchFlags {
   std::string record;
   int recordEvery = 1;
   std::string picture;
+  std::string security;  // `corca keys` folder: each child gets its own subfolder
 };
 
 std::string readAll(const fs::path& path) {
@@ -146,6 +148,23 @@ class Launch {
       io::planInstance(StaticWorld(instance.grid, params), instance, &saved);
     }
     const auto agents = static_cast<int>(instance.scenario.agents.size());
+    // Each child's own folder of `corca keys` (docs/security.md), checked before any starts.
+    const auto securityOf = [&](const dds::security::Identity& who) {
+      std::vector<std::string> args;
+      if (flags_.security.empty()) return args;
+      const std::string folder = (fs::path(flags_.security) / who.folder()).string();
+      try {
+        dds::security::checkSecurityFolder(folder);
+      } catch (const dds::security::SecurityFileError& e) {
+        throw flags::UsageError(std::string("--security: ") + e.what());
+      }
+      return std::vector<std::string>{"--security", folder};
+    };
+    securityOf(dds::security::coordinatorIdentity());
+    securityOf(dds::security::simHostIdentity());
+    for (int first = 0; first < agents; first += flags_.agentsPerProcess)
+      securityOf(
+          dds::security::agentIdentity(first, std::min(agents - first, flags_.agentsPerProcess)));
     makeLogDir();
     const fs::path config = logs_ / "config.txtpb";
     std::string configText;
@@ -167,6 +186,8 @@ class Launch {
                                             "--config",
                                             config.string()};
     if (!flags_.plan.empty()) coordinator.insert(coordinator.end(), {"--plan", flags_.plan});
+    const auto coordinatorSecurity = securityOf(dds::security::coordinatorIdentity());
+    coordinator.insert(coordinator.end(), coordinatorSecurity.begin(), coordinatorSecurity.end());
     std::vector<std::string> simhost = {siblingProgram("corca-simhost"), "--result",
                                         (logs_ / "result.json").string()};
     const bool wall = flags_.clock == "wall";
@@ -185,6 +206,8 @@ class Launch {
     }
     if (flags_.tolerateLoss) simhost.push_back("--tolerate-loss");
     simhost.insert(simhost.end(), faultArgs.begin(), faultArgs.end());
+    const auto simhostSecurity = securityOf(dds::security::simHostIdentity());
+    simhost.insert(simhost.end(), simhostSecurity.begin(), simhostSecurity.end());
 
     // From here on Ctrl-C stops the children rather than orphaning their DDS state.
     signals_.emplace();
@@ -212,6 +235,8 @@ class Launch {
         argv.insert(argv.end(), robotArgs.begin(), robotArgs.end());
       }
       argv.insert(argv.end(), faultArgs.begin(), faultArgs.end());
+      const auto agentSecurity = securityOf(dds::security::agentIdentity(first, last - first + 1));
+      argv.insert(argv.end(), agentSecurity.begin(), agentSecurity.end());
       group_.start(withBus(argv), (logs_ / ("agent-" + block + ".out")).string(),
                    (logs_ / ("agent-" + block + ".log")).string());
     }
@@ -380,6 +405,9 @@ Command addLaunchCommand(CLI::App& parent) {
   dds::addRobotFlags(*c.app, flags->robot);
   flags->params.addFaultTo(*c.app);
   dds::addProcessFlags(*c.app, flags->process);
+  c.app->add_option("--security", flags->security,
+                    "DDS-Security: a `corca keys` folder; each process gets its own subfolder "
+                    "(docs/security.md)");
   c.run = [flags] {
     Launch launch(*flags);
     return launch.run();

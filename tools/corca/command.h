@@ -25,5 +25,6 @@ Command addPlanCommand(CLI::App& parent);
 Command addLaunchCommand(CLI::App& parent);
 Command addReplayCommand(CLI::App& parent);
 Command addReportCommand(CLI::App& parent);
+Command addKeysCommand(CLI::App& parent);
 
 }  // namespace corca::cli

@@ -10,6 +10,7 @@ PACKAGES=(
   libeigen3-dev libspdlog-dev libfmt-dev libprotobuf-dev protobuf-compiler libgtest-dev
   libcli11-dev libcairo2-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libssl-dev
   cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib
   chromium

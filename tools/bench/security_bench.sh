@@ -24,8 +24,14 @@ run() {  # agents max-steps security-dir-or-empty
   load=$(cut -d' ' -f1 /proc/loadavg)
   local security=()
   [[ -n "$3" ]] && security=(--security "$3")
+  local code=0
   line=$("$BIN" launch --map "$MAP" --scen "$SCEN" --agents "$1" --algo orca \
-    --max-steps "$2" --domain "$DOMAIN" --wait-s 120 --json "${security[@]}")
+    --max-steps "$2" --domain "$DOMAIN" --wait-s 120 --json "${security[@]}" 2>"$KEYS/err") ||
+    code=$?
+  if ((code != 0)); then  # a failed launch is a result too: its line says why
+    printf '%-9s %6s failed (exit %d): %s\n' "${3:+on}" "$1" "$code" "$(tail -n 1 "$KEYS/err")"
+    return
+  fi
   python3 - "${3:+on}" "$load" "$line" <<'PY'
 import json, sys
 security, load, line = sys.argv[1:4]

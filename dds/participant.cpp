@@ -307,6 +307,11 @@ void Participant::on_participant_discovery(
   if (peerChange_) peerChange_(info.info.m_guid.guidPrefix, gone);
 }
 
+void Participant::onParticipantAuthentication(
+    fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  logAuthentication(info);
+}
+
 eprosima::fastrtps::rtps::GuidPrefix_t writerPrefix(const fdds::SampleInfo& info) {
   return info.sample_identity.writer_guid().guidPrefix;
 }

@@ -71,6 +71,10 @@ class Participant : public eprosima::fastdds::dds::DomainParticipantListener {
 
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  // With --security: each peer's authentication, logged (dds/security.h).
+  void onParticipantAuthentication(
+      eprosima::fastdds::dds::DomainParticipant* participant,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
 
  private:
   class ReaderListener;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "dds/security_names.h"
 
@@ -77,6 +78,17 @@ void applySecurity(fdds::PublisherQos& qos, const BusOptions& options) {
 void applySecurity(fdds::SubscriberQos& qos, const BusOptions& options) {
   if (options.security.empty()) return;
   qos.partition().push_back("*");
+}
+
+void logAuthentication(const eprosima::fastrtps::rtps::ParticipantAuthenticationInfo& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+  std::ostringstream guid;
+  guid << info.guid;
+  if (info.status == Status::AUTHORIZED_PARTICIPANT)
+    spdlog::info("authenticated participant {}", guid.str());
+  else
+    spdlog::warn("refused participant {}: its certificate or permissions are not this fleet's",
+                 guid.str());
 }
 
 std::string securityRefusal(const BusOptions& options) {

@@ -5,6 +5,8 @@
 // certificate its sender holds.
 #pragma once
 
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+
 #include <array>
 #include <cstdint>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -32,6 +34,9 @@ void applySecurity(eprosima::fastdds::dds::DomainParticipantQos& qos, const BusO
 // its certificate's role), and every partition for its readers. Nothing without security.
 void applySecurity(eprosima::fastdds::dds::PublisherQos& qos, const BusOptions& options);
 void applySecurity(eprosima::fastdds::dds::SubscriberQos& qos, const BusOptions& options);
+
+// A peer authenticated (logged at info) or refused (a warning naming its GUID).
+void logAuthentication(const eprosima::fastrtps::rtps::ParticipantAuthenticationInfo& info);
 
 // Why an endpoint may have been refused: "" without security, else the grant that did not
 // allow it (Fast DDS's access control says no more than a null endpoint).

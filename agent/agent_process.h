@@ -36,8 +36,9 @@ struct AgentOptions {
   // robot's start: odometry that begins at zero when it is switched on), or "x,y,yaw".
   std::string odomOrigin;
   double actuationDelay = 0.02;  // s from a command to the base acting on it
-  // Lock-step only: the network faults of agent-to-agent messages, applied on receive exactly as
-  // the in-process bus applies them (common/engine/faulty_delivery.h, docs/resilience.md).
+  // The network faults of agent-to-agent messages. Lock-step: applied on receive exactly as the
+  // in-process bus applies them (common/engine/faulty_delivery.h); wall clock: inside the UDP
+  // transport, in wall-clock time (dds/fault_transport.h). docs/resilience.md.
   faults::FaultSpec faults;
 };
 

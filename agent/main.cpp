@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
   std::string fault;
   auto* faultFlag = app.add_option(
       "--fault", fault,
-      "Lock-step only: network faults on agent-to-agent messages, in steps (docs/resilience.md)");
+      "Network faults on agent-to-agent messages: in steps (lock-step), or inside the UDP "
+      "transport (--clock wall) (docs/resilience.md)");
   corca::dds::addProcessFlags(app, options.process);
   corca::dds::ConfFlags conf;
   corca::dds::addConfFlags(app, conf);
@@ -94,9 +95,13 @@ int main(int argc, char** argv) {
       } catch (const corca::faults::FaultSpecError& e) {
         throw CLI::ValidationError("--fault", e.what());
       }
-      if (!options.faults.none() && options.clock == "wall")
+      // On the wall clock the faults live in the UDP transport, which shared memory bypasses.
+      if (!options.faults.none() && options.clock == "wall" &&
+          options.process.bus.transport != "udp")
         throw CLI::ValidationError("--fault",
-                                   "acts in steps: lock-step only, not with --clock wall");
+                                   "with --clock wall acts inside the UDP transport: "
+                                   "not with --transport " +
+                                       options.process.bus.transport);
     }
     if (idFlag->count() > 0) {
       options.first = id;

@@ -30,6 +30,7 @@
 #include "common/robot/pose_log.h"
 #include "common/robot/ros_names.h"
 #include "dds/convert.h"
+#include "dds/fault_transport.h"
 #include "dds/fleet_setup.h"
 #include "dds/process_main.h"
 #include "dds/ready_roster.h"
@@ -63,7 +64,10 @@ bool finite(const Vec2& v) {
 class WallAgent {
  public:
   WallAgent(const AgentOptions& options, const std::atomic<bool>& stop)
-      : options_(options), stop_(stop), participant_(busOptions(options)) {
+      : options_(options),
+        stop_(stop),
+        faultLinks_(dds::faultLinksFor(options.faults, options.first)),
+        participant_(busOptions(options, faultLinks_)) {
     setupReader_ = participant_.reader(dds::TopicKind::kSetup, wakeup_);
     tickReader_ = participant_.reader(dds::TopicKind::kTick, wakeup_);
     beaconReader_ = participant_.reader(dds::TopicKind::kBeacon, wakeup_);
@@ -125,9 +129,11 @@ class WallAgent {
   }
 
  private:
-  static dds::BusOptions busOptions(const AgentOptions& o) {
+  static dds::BusOptions busOptions(const AgentOptions& o,
+                                    std::shared_ptr<dds::FaultLinks> faults) {
     dds::BusOptions b = o.process.bus;
     b.name = "corca-agent " + blockName(o.first, o.count);
+    b.faults = std::move(faults);
     return b;
   }
   std::string name() const { return blockName(options_.first, options_.count); }
@@ -154,6 +160,7 @@ class WallAgent {
                             std::chrono::duration_cast<std::chrono::nanoseconds>(system);
         start_ = Clock::now() + offset;
         startSystem_ = 1e-9 * static_cast<double>(tick_->start_ns());
+        if (faultLinks_) faultLinks_->setClock(start_, options_.speed);
         return true;
       }
       if (Clock::now() > deadline)
@@ -182,6 +189,7 @@ class WallAgent {
       takeTicks();
       if (tick_ && tick_->stop()) {
         spdlog::info("{}: run over ({})", name(), tick_->stop_reason());
+        if (faultLinks_) spdlog::info("{}: {}", name(), faultLinks_->summary());
         publish(k, true,
                 memory_->view(static_cast<double>(k) * fleet_.world->params.dt, options_.first,
                               options_.count));
@@ -198,6 +206,9 @@ class WallAgent {
     for (auto& [tick, info] : dds::takeAll<idl::Tick>(tickReader_))
       if (!tick_ || tick.stop() || tick.time() >= tick_->time()) tick_ = std::move(tick);
     if (tick_ && !tick_->stop() && memory_) noteLosses(*tick_);
+    // The fault transport knows the other agent processes by the hosts the world lists.
+    if (tick_ && faultLinks_)
+      faultLinks_->setProcesses(tick_->process_first(), tick_->process_guid());
   }
 
   // The world leaves the processes it has found lost out of its frames' layout (the run's loss
@@ -432,6 +443,7 @@ class WallAgent {
   AgentOptions options_;
   const std::atomic<bool>& stop_;
   dds::Wakeup wakeup_;
+  std::shared_ptr<dds::FaultLinks> faultLinks_;  // under --fault: the transport's (before it)
   dds::Participant participant_;
   fdds::DataReader* setupReader_ = nullptr;
   fdds::DataReader* tickReader_ = nullptr;

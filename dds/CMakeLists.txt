@@ -19,7 +19,7 @@ add_library(corca_dds STATIC ${CORCA_DDS_SOURCES})
 # spdlog is PUBLIC: every DDS process logs through the logger that process_main sets up.
 target_link_libraries(
   corca_dds
-  PUBLIC corca_dds_flags corca_idl corca_proto corca_map corca_membership corca_plan
+  PUBLIC corca_dds_flags corca_faults corca_idl corca_proto corca_map corca_membership corca_plan
          corca_process corca_protocol corca_realtime corca_world spdlog::spdlog
   PRIVATE corca_io)
 # The ROS 2 robot interface (robot_link.h, base_link.h): its types and its pure pose rules.

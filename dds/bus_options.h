@@ -2,9 +2,12 @@
 // `corca launch`, which passes them on) can parse them without compiling all of Fast DDS.
 #pragma once
 
+#include <memory>
 #include <string>
 
 namespace corca::dds {
+
+class FaultLinks;  // dds/fault_transport.h
 
 struct BusOptions {
   int domain = 0;
@@ -12,6 +15,9 @@ struct BusOptions {
   std::string profileFile;        // for transport "profile": the XML file to load
   double leaseSeconds = 2.0;      // peers give this process up after this long without news
   std::string name = "corca";
+  // A wall-clock agent under --fault: its UDP transport faults what other agent processes send
+  // it (dds/fault_transport.h). Null: the network as it is.
+  std::shared_ptr<FaultLinks> faults;
 };
 
 }  // namespace corca::dds

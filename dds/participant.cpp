@@ -9,6 +9,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <stdexcept>
 
+#include "dds/fault_transport.h"
 #include "idl/corca_messagesPubSubTypes.h"
 
 namespace corca::dds {
@@ -115,6 +116,7 @@ fdds::DomainParticipantQos participantQos(const BusOptions& options) {
     throw std::invalid_argument("unknown transport '" + options.transport +
                                 "' (expected udp, shm or profile)");
   }
+  if (options.faults) installFaultTransport(qos, options);
   return qos;
 }
 

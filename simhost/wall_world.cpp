@@ -439,6 +439,7 @@ class WallWorld {
     }
     for (std::int32_t id : membership_->lost()) result.add_lost_agents(id);
     if (verdict_) result.set_stop_detail(verdict_->detail);
+    if (!options_.fault.empty()) result.set_fault(options_.fault);
     LoopStats total;
     for (const auto& [first, s] : loopStats_) total.merge(s);
     proto::RealtimeSummary& rt = *result.mutable_realtime();

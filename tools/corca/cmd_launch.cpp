@@ -133,10 +133,14 @@ class Launch {
         {flags_.instance.map, flags_.instance.scen, flags_.params.configPath(), flags_.plan});
     const Params params = flags_.params.resolve();
     const faults::FaultSpec faultSpec = flags_.params.faultSpec();
-    if (!faultSpec.none() && flags_.clock == "wall")
+    // On the wall clock the faults live in the agents' UDP transport, which shm bypasses.
+    if (!faultSpec.none() && flags_.clock == "wall" && flags_.process.bus.transport != "udp")
       throw flags::UsageError(
-          "--fault acts in steps: lock-step only (faults in wall-clock time are not built yet)");
-    // The agents apply the faults on receive; the sim host echoes them into the result.
+          "--fault with --clock wall acts inside the UDP transport: not with "
+          "--transport " +
+          flags_.process.bus.transport);
+    // The agents apply the faults on receive (in steps, or in their transport on the wall clock);
+    // the sim host echoes them into the result.
     std::vector<std::string> faultArgs;
     if (!faultSpec.none()) faultArgs = {"--fault", faults::describe(faultSpec)};
     const io::Instance instance = flags_.instance.load(params);  // bad input fails here, before DDS

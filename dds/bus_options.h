@@ -2,9 +2,12 @@
 // `corca launch`, which passes them on) can parse them without compiling all of Fast DDS.
 #pragma once
 
+#include <memory>
 #include <string>
 
 namespace corca::dds {
+
+class FaultLinks;  // dds/fault_transport.h
 
 struct BusOptions {
   int domain = 0;
@@ -16,6 +19,9 @@ struct BusOptions {
   // partition its writers publish in (an agent's block; empty: its certificate's role's).
   std::string security;
   std::string securityPartition;
+  // A wall-clock agent under --fault: its UDP transport faults what other agent processes send
+  // it (dds/fault_transport.h). Null: the network as it is.
+  std::shared_ptr<FaultLinks> faults;
 };
 
 }  // namespace corca::dds

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "dds/security.h"
+#include "dds/fault_transport.h"
 #include "idl/corca_messagesPubSubTypes.h"
 
 namespace corca::dds {
@@ -147,6 +148,7 @@ fdds::DomainParticipantQos participantQos(const BusOptions& options) {
                                 "' (expected udp, shm or profile)");
   }
   applySecurity(qos, options);
+  if (options.faults) installFaultTransport(qos, options);
   return qos;
 }
 

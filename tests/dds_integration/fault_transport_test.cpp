@@ -43,8 +43,9 @@ Tally readTallies(const fs::path& logs) {
   return t;
 }
 
-// Six robots crossing the Gap's one-cell opening from both sides, one process each, at twice
-// real time, with every agent-to-agent datagram 100 ms late and one in ten lost: solved, no
+// Six robots crossing the Gap's one-cell opening from both sides, three to a process (one side
+// each, so every robot's neighbours across the opening are in the other process), at twice real
+// time, with every agent-to-agent datagram 100 ms late and one in ten lost: solved, no
 // contact, no corridor entered from both sides; every process counted about 10% of its datagrams
 // lost and 100 ms on the rest, and the states its decisions used were a cycle older than the
 // fault-free bus delivers them (one cycle: 100 ms).
@@ -70,6 +71,8 @@ TEST(FaultTransport, TheGapCrossingUnderLatencyAndLossIsSolvedSafely) {
                              "wall",
                              "--speed",
                              "2",
+                             "--agents-per-process",
+                             "3",
                              "--fault",
                              "latency=100ms,loss=10%",
                              "--log-level",
@@ -86,7 +89,7 @@ TEST(FaultTransport, TheGapCrossingUnderLatencyAndLossIsSolvedSafely) {
   EXPECT_EQ(r->collisions_agent(), 0);
   EXPECT_EQ(r->collisions_obstacle(), 0);
   EXPECT_EQ(r->corridor_conflicts(), 0);
-  EXPECT_EQ(r->processes(), 6);
+  EXPECT_EQ(r->processes(), 2);
   ASSERT_TRUE(r->has_realtime());
   EXPECT_EQ(r->realtime().contacts(), 0);
   EXPECT_GT(r->realtime().min_separation(), 0.6);
@@ -94,7 +97,7 @@ TEST(FaultTransport, TheGapCrossingUnderLatencyAndLossIsSolvedSafely) {
   EXPECT_GE(r->realtime().state_age_p50_ms(), 150.0) << o.out;
 
   const Tally t = readTallies(logs);
-  EXPECT_EQ(t.processes, 6);
+  EXPECT_EQ(t.processes, 2);
   ASSERT_GT(t.datagrams, 500);
   const double lossRate = static_cast<double>(t.lost) / static_cast<double>(t.datagrams);
   EXPECT_GT(lossRate, 0.07);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "common/engine/agent_block.h"
@@ -107,7 +108,6 @@ class AgentProcess {
         initial.reset();
       }
       if (!gatherBundles(*tick)) return kExitInterrupted;
-      for (const membership::HostedBlock& b : dds::layoutOf(*tick)) blocks_[b.first] = b.count;
       noteLosses(*tick);
       advance(step);
       readPositions(*tick);
@@ -199,6 +199,7 @@ class AgentProcess {
   bool gatherBundles(const idl::Tick& tick) {
     const TickFollower::Due expected = follower_.due(viewOf(tick));
     if (expected.refusal) throw std::runtime_error(*expected.refusal);
+    for (const membership::HostedBlock& b : dds::layoutOf(tick)) blocks_[b.first] = b.count;
     const std::int32_t due = expected.count;
     follower_.beginWait(now());
     std::uint64_t seen = wakeup_.count();
@@ -208,10 +209,23 @@ class AgentProcess {
         if (!senders_.speaksFor(dds::writerPrefix(info), bundle.first_agent(),
                                 blockSize(tick, bundle.first_agent())))
           continue;
+        if (!fromItsHost(tick, bundle.first_agent(), info)) {
+          if (bundle.step() >= tick.step() && impostors_++ == 0)
+            spdlog::warn(
+                "{}: dropping a bundle under the key of agent {} from a participant the "
+                "tick does not name as its host (further ones counted)",
+                blockName(options_.first, options_.count), bundle.first_agent());
+          continue;
+        }
         if (bundle.step() >= tick.step()) pending_[bundle.step()].push_back(std::move(bundle));
       }
-      if (static_cast<std::int32_t>(arrived.size()) >= due) return true;
-      if (auto refusal = follower_.bundlesOverdue(now(), tick.step(), arrived.size(), due))
+      // One bundle per sending block counts: a stranger's, or a second one under a block's key,
+      // must not complete the step before the real ones are in.
+      std::set<std::int32_t> senders;
+      for (const idl::StateBundle& b : arrived)
+        if (couldBeABlock(b.first_agent())) senders.insert(b.first_agent());
+      if (static_cast<std::int32_t>(senders.size()) >= due) return true;
+      if (auto refusal = follower_.bundlesOverdue(now(), tick.step(), senders.size(), due))
         throw std::runtime_error(*refusal);
       seen = wakeup_.waitAfter(seen, std::chrono::milliseconds(50));
     }
@@ -221,15 +235,26 @@ class AgentProcess {
   void advance(std::int64_t step) {
     LocalBus& bus = *bus_;
     block_->publishTo(bus, step);
+    std::set<std::int32_t> heard;
+    std::map<std::int32_t, AgentState> stills;
     for (const idl::StateBundle& b : pending_[step]) {
-      for (const idl::AgentState& s : b.states())
-        if (const auto state = admitted(s, b.first_agent())) bus.publish(*state);
+      for (const idl::AgentState& s : b.states()) {
+        if (const auto state = admitted(s, b.first_agent(), stills)) {
+          bus.publish(*state);
+          heard.insert(state->id);
+        }
+      }
       for (const idl::CorridorToken& t : b.tokens()) bus.publish(dds::fromIdl(t));
       for (const idl::HandshakeToken& t : b.handshakes())
         if (auto token = dds::fromIdl(t)) bus.publish(std::move(*token));
       FallbackOutbox fallback = dds::fallbackOf(b);
       bus.publish(fallback);
     }
+    // A real neighbour whose every state this step was broken stands where it was last
+    // credibly seen, as the sim host stands a lost process's robots; one that also sent a good
+    // state is not doubled.
+    for (const auto& [id, still] : stills)
+      if (heard.count(id) == 0) bus.publish(still);
     pending_.erase(pending_.begin(), pending_.upper_bound(step));
     bus.advance();
     block_->step(step, bus);
@@ -239,8 +264,40 @@ class AgentProcess {
   // process hosts in the tick is lost (its process is gone and the sim host stands its robot
   // still), which drops its claims and the acknowledgements asked of it (token_handshake.h).
   // Final: a restarted process's agents are not taken back into the others' groups.
-  // A neighbour's state as the gate lets it through; a rejected one is logged once per sender.
-  std::optional<AgentState> admitted(const idl::AgentState& raw, std::int32_t senderFirst) {
+  // A bundle under the key of a block the tick lists must come from the participant the tick
+  // names as that block's host: anyone can write on the inbox topics, and one bundle too many
+  // under a real key would complete the step before the real one is in. A block the tick does not
+  // list is lost: its ghost bundles come from the sim host, judged by the sample gate alone.
+  bool fromItsHost(const idl::Tick& tick, std::int32_t first,
+                   const eprosima::fastdds::dds::SampleInfo& info) const {
+    const auto& firsts = tick.process_first();
+    const auto& guids = tick.process_guid();
+    for (std::size_t p = 0; p < firsts.size(); ++p) {
+      if (firsts[p] != first) continue;
+      if (guids.size() < 12 * (p + 1)) return true;  // a tick without hosts names none
+      const auto prefix = dds::writerPrefix(info);
+      return std::equal(prefix.value, prefix.value + 12,
+                        guids.begin() + static_cast<std::ptrdiff_t>(12 * p));
+    }
+    return true;
+  }
+
+  // Whether a bundle's key can be a block's first agent: one the ticks announced, or (a ghost of
+  // a block lost before this process joined) an agent of the fleet inside no announced block.
+  bool couldBeABlock(std::int32_t first) const {
+    if (blocks_.count(first) > 0) return true;
+    if (first < 0 || static_cast<std::size_t>(first) >= fleet_.tasks.size()) return false;
+    auto next = blocks_.upper_bound(first);
+    if (next == blocks_.begin()) return true;
+    --next;
+    return first >= next->first + next->second;
+  }
+
+  // A neighbour's state as the gate lets it through; a rejected one is logged once per sender,
+  // and one of an agent of the block it came from leaves that agent's last accepted state, at
+  // rest, in `stills`.
+  std::optional<AgentState> admitted(const idl::AgentState& raw, std::int32_t senderFirst,
+                                     std::map<std::int32_t, AgentState>& stills) {
     const AgentState s = dds::fromIdl(raw);
     const auto block = blocks_.find(senderFirst);
     const intake::SenderBlock sender{senderFirst, block == blocks_.end() ? 0 : block->second};
@@ -253,8 +310,6 @@ class AgentProcess {
     if (answer.firstFromSender)
       spdlog::warn("{}: dropping a state from the process of agent {}: {} (further ones counted)",
                    blockName(options_.first, options_.count), senderFirst, answer.reason);
-    // A broken state of a real neighbour must not make it vanish: it stands where it was last
-    // credibly seen, as the sim host stands a lost process's robots.
     const auto last = lastAccepted_.find(s.id);
     if (answer.admission == intake::Admission::kStale || last == lastAccepted_.end() ||
         s.id < sender.first || s.id >= sender.first + sender.count)
@@ -263,7 +318,8 @@ class AgentProcess {
     still.step = s.step;
     still.velocity = Vec2::Zero();
     still.preferredVelocity = Vec2::Zero();
-    return still;
+    stills[s.id] = still;
+    return std::nullopt;
   }
 
   void noteLosses(const idl::Tick& tick) {
@@ -326,7 +382,7 @@ class AgentProcess {
     bundle.mapf_solve_failures(stats.failed -
                                static_cast<std::int64_t>(block_->timedOutGroups().size()));
     bundle.mapf_solve_ms(1e3 * solveTimer_.seconds);
-    bundle.samples_rejected(gate_ ? gate_->rejected() : 0);
+    bundle.samples_rejected((gate_ ? gate_->rejected() : 0) + impostors_);
     bundle.samples_stale(gate_ ? gate_->stale() : 0);
     for (const auto& [initiator, requestStep] : block_->timedOutGroups())
       bundle.mapf_timed_out().push_back(dds::toIdl(FallbackGroupKey{initiator, requestStep}));
@@ -384,6 +440,7 @@ class AgentProcess {
   // speak for it.
   std::map<std::int32_t, std::int32_t> blocks_;
   std::map<std::int32_t, AgentState> lastAccepted_;
+  std::int64_t impostors_ = 0;  // bundles under a listed block's key from another participant
   // Wall clock around the block's -MAPF solves (the core reads no clock).
   struct SolveTimer : SolveObserver {
     void solveStarted(std::size_t) override { start = Clock::now(); }

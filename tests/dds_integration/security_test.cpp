@@ -21,10 +21,13 @@ void makeKeys(const TempDir& dir, const std::string& name) {
   ASSERT_EQ(o.code, 0) << o.err;
 }
 
+// A generous wait: on a loaded machine a PKI-DH handshake that lost a message waits for Fast DDS
+// to resend it (docs/security.md, "What is protected, and what is not"); a test must not flake
+// on that.
 std::vector<std::string> securedLaunch(int domain, const TempDir& dir, const std::string& keys,
                                        const std::string& logs) {
   return launchArgs(kSecured, domain,
-                    {"--agents-per-process", "2", "--wait-s", "20", "--security", dir / keys,
+                    {"--agents-per-process", "2", "--wait-s", "60", "--security", dir / keys,
                      "--logs", dir / logs});
 }
 

@@ -197,7 +197,8 @@ class AgentProcess {
 
   // Waits until every bundle of the tick's step addressed to this block has arrived.
   bool gatherBundles(const idl::Tick& tick) {
-    const TickFollower::Due expected = follower_.due(viewOf(tick));
+    const TickView view = viewOf(tick);
+    const TickFollower::Due expected = follower_.due(view);
     if (expected.refusal) throw std::runtime_error(*expected.refusal);
     for (const membership::HostedBlock& b : dds::layoutOf(tick)) blocks_[b.first] = b.count;
     const std::int32_t due = expected.count;
@@ -209,7 +210,7 @@ class AgentProcess {
         if (!senders_.speaksFor(dds::writerPrefix(info), bundle.first_agent(),
                                 blockSize(tick, bundle.first_agent())))
           continue;
-        if (!fromItsHost(tick, bundle.first_agent(), info)) {
+        if (!fromItsHost(view, bundle.first_agent(), info)) {
           if (bundle.step() >= tick.step() && impostors_++ == 0)
             spdlog::warn(
                 "{}: dropping a bundle under the key of agent {} from a participant the "
@@ -260,24 +261,16 @@ class AgentProcess {
     block_->step(step, bus);
   }
 
-  // The lock-step membership's loss verdicts, for the corridor handshake: an agent no live
-  // process hosts in the tick is lost (its process is gone and the sim host stands its robot
-  // still), which drops its claims and the acknowledgements asked of it (token_handshake.h).
-  // Final: a restarted process's agents are not taken back into the others' groups.
   // A bundle under the key of a block the tick lists must come from the participant the tick
   // names as that block's host: anyone can write on the inbox topics, and one bundle too many
   // under a real key would complete the step before the real one is in. A block the tick does not
   // list is lost: its ghost bundles come from the sim host, judged by the sample gate alone.
-  bool fromItsHost(const idl::Tick& tick, std::int32_t first,
+  bool fromItsHost(const TickView& view, std::int32_t first,
                    const eprosima::fastdds::dds::SampleInfo& info) const {
-    const auto& firsts = tick.process_first();
-    const auto& guids = tick.process_guid();
-    for (std::size_t p = 0; p < firsts.size(); ++p) {
-      if (firsts[p] != first) continue;
-      if (guids.size() < 12 * (p + 1)) return true;  // a tick without hosts names none
-      const auto prefix = dds::writerPrefix(info);
-      return std::equal(prefix.value, prefix.value + 12,
-                        guids.begin() + static_cast<std::ptrdiff_t>(12 * p));
+    for (std::size_t p = 0; p < view.firsts.size(); ++p) {
+      if (view.firsts[p] != first) continue;
+      if (p >= view.hosts.size()) return true;  // a tick without hosts names none
+      return view.hosts[p] == dds::peerOf(dds::writerPrefix(info));
     }
     return true;
   }
@@ -322,6 +315,10 @@ class AgentProcess {
     return std::nullopt;
   }
 
+  // The lock-step membership's loss verdicts, for the corridor handshake: an agent no live
+  // process hosts in the tick is lost (its process is gone and the sim host stands its robot
+  // still), which drops its claims and the acknowledgements asked of it (token_handshake.h).
+  // Final: a restarted process's agents are not taken back into the others' groups.
   void noteLosses(const idl::Tick& tick) {
     if (!block_->handshaking()) return;
     if (lost_.empty()) lost_.assign(fleet_.tasks.size(), false);
